@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#include "core/diagnostics.hpp"
+
+#include <fmt/format.h>
+
+namespace pontoon {
+
+std::string Diagnostic::to_string() const {
+  std::string out;
+  if (!loc.file.empty()) {
+    out += loc.line > 0 ? fmt::format("{}:{}: ", loc.file, loc.line) : fmt::format("{}: ", loc.file);
+  }
+  if (severity == Severity::Warning) out += "warning: ";
+  if (!keyword.empty()) out += keyword + ": ";
+  out += message;
+  return out;
+}
+
+void Diagnostics::error(SourceLoc loc, std::string keyword, std::string field, std::string message) {
+  add(Diagnostic{Severity::Error, std::move(loc), std::move(keyword), std::move(field), std::move(message)});
+}
+
+void Diagnostics::warning(SourceLoc loc, std::string keyword, std::string field, std::string message) {
+  add(Diagnostic{Severity::Warning, std::move(loc), std::move(keyword), std::move(field), std::move(message)});
+}
+
+void Diagnostics::add(Diagnostic d) {
+  if (d.severity == Severity::Error) ++n_errors_;
+  items_.push_back(std::move(d));
+}
+
+void Diagnostics::append(const Diagnostics& other) {
+  for (const auto& d : other.items_) add(d);
+}
+
+void Diagnostics::promote_warnings() {
+  for (auto& d : items_) d.severity = Severity::Error;
+  n_errors_ = items_.size();
+}
+
+}  // namespace pontoon

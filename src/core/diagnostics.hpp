@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Located diagnostics (errors and warnings) collected while reading and building a deck.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pontoon {
+
+/// A place in the input: file path as the user wrote/resolved it, 1-based line (0 = unknown).
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+};
+
+enum class Severity { Warning, Error };
+
+/// One message. Text form: `file:line: KEYWORD: message` (see docs/input-format.md).
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  SourceLoc loc;
+  std::string keyword;  ///< e.g. "*ELEMENT_SOLID" (empty when not inside a keyword)
+  std::string field;    ///< LS-DYNA field name, e.g. "N8" (empty when not about one field)
+  std::string message;
+
+  std::string to_string() const;
+};
+
+/// Collects every diagnostic of a deck; reading and building never stop at the first error.
+class Diagnostics {
+ public:
+  void error(SourceLoc loc, std::string keyword, std::string field, std::string message);
+  void warning(SourceLoc loc, std::string keyword, std::string field, std::string message);
+  void add(Diagnostic d);
+  void append(const Diagnostics& other);
+
+  bool has_errors() const { return n_errors_ > 0; }
+  std::size_t error_count() const { return n_errors_; }
+  std::size_t warning_count() const { return items_.size() - n_errors_; }
+  const std::vector<Diagnostic>& items() const { return items_; }
+
+  /// Turn every warning into an error (`--strict`).
+  void promote_warnings();
+
+ private:
+  std::vector<Diagnostic> items_;
+  std::size_t n_errors_ = 0;
+};
+
+/// Exception for unrecoverable failures outside deck reading (I/O, internal errors).
+class Error : public std::exception {
+ public:
+  explicit Error(std::string msg) : msg_(std::move(msg)) {}
+  const char* what() const noexcept override { return msg_.c_str(); }
+
+ private:
+  std::string msg_;
+};
+
+}  // namespace pontoon

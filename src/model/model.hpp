@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The validated, typed scene: plain data with dense indices and LS-DYNA defaults applied.
+///
+/// The engine sees only this (never text). Every cross reference is a dense index into the
+/// matching vector; LS-DYNA user IDs are kept next to the data for output and messages.
+/// "0 means default" fields already hold the default here.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <variant>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+#include "core/types.hpp"
+#include "kernels/eos/params.hpp"
+#include "kernels/material/params.hpp"
+
+namespace pontoon::model {
+
+/// Sparse LS-DYNA ID -> dense index, one per ID space.
+class IdMap {
+ public:
+  /// Returns false if the ID already exists.
+  bool insert(Id id, Index dense) { return map_.emplace(id, dense).second; }
+  Index find(Id id) const {
+    auto it = map_.find(id);
+    return it == map_.end() ? kInvalidIndex : it->second;
+  }
+  bool contains(Id id) const { return map_.count(id) != 0; }
+  std::size_t size() const { return map_.size(); }
+  void reserve(std::size_t n) { map_.reserve(n); }
+
+ private:
+  std::unordered_map<Id, Index> map_;
+};
+
+struct Nodes {
+  std::vector<Id> id;
+  std::vector<Vec3> x;        ///< initial coordinates
+  std::vector<std::uint8_t> tc, rc;  ///< *NODE TC/RC constraint codes
+  IdMap index;
+  std::size_t size() const { return id.size(); }
+};
+
+struct SolidElements {
+  std::vector<Id> id;
+  std::vector<Index> part;                 ///< dense part index
+  std::vector<std::array<Index, 8>> nodes; ///< dense node indices, LS-DYNA order (degenerate repeats kept)
+  IdMap index;
+  std::size_t size() const { return id.size(); }
+};
+
+struct ShellElements {
+  std::vector<Id> id;
+  std::vector<Index> part;
+  std::vector<std::array<Index, 4>> nodes; ///< N3 == N4 for triangles
+  std::vector<std::array<Real, 4>> thickness;  ///< *ELEMENT_SHELL_THICKNESS THIC1..4 (0 = from section)
+  std::vector<Real> beta;                  ///< material angle (deg) from _THICKNESS/_BETA
+  IdMap index;
+  std::size_t size() const { return id.size(); }
+};
+
+/// SPH particles. In LS-DYNA a particle is a node with an *ELEMENT_SPH card.
+struct SphParticles {
+  std::vector<Id> id;          ///< NID: particle/node ID
+  std::vector<Index> node;     ///< dense node index
+  std::vector<Index> part;
+  std::vector<Real> mass;      ///< MASS as given: > 0 mass, < 0 volume (the builder keeps the sign)
+  std::size_t size() const { return id.size(); }
+};
+
+struct SolidSection {
+  int elform = 1;   ///< ELFORM (0 -> 1)
+  int aet = 0;
+};
+struct ShellSection {
+  int elform = 2;   ///< ELFORM (0 -> 2, Belytschko-Tsay)
+  Real shrf = 1;    ///< SHRF (0 -> 1)
+  int nip = 2;      ///< NIP (0 -> 2)
+  Real propt = 1;
+  Real qr = 0;      ///< QR/IRID: quadrature rule (0 Gauss)
+  int icomp = 0;
+  int setyp = 1;
+  std::array<Real, 4> t = {0, 0, 0, 0};  ///< T1..T4 shell thickness at nodes
+  Real nloc = 0;
+  Real marea = 0;
+  std::vector<Real> bi;  ///< ICOMP=1 integration-point angles (deg)
+};
+struct SphSection {
+  Real cslh = 1.2, hmin = 0.2, hmax = 2.0, sphini = 0, death = 1e20, start = 0;
+  int sphkern = 0;
+};
+struct Section {
+  Id id = 0;
+  std::string title;
+  std::variant<SolidSection, ShellSection, SphSection> data;
+  SourceLoc loc;
+};
+
+enum class MaterialKind { Elastic, Null, PlasticKinematic, PiecewiseLinear, Rigid, CompositeDamage };
+struct Material {
+  Id id = 0;
+  std::string title;
+  MaterialKind kind = MaterialKind::Elastic;
+  Real density = 0;
+  std::variant<kernels::material::ElasticParams, kernels::material::NullParams,
+               kernels::material::PlasticKinematicParams, kernels::material::PiecewiseLinearParams,
+               kernels::material::RigidParams, kernels::material::CompositeDamageParams>
+      params;
+  SourceLoc loc;
+};
+
+enum class EosKind { LinearPolynomial, Gruneisen };
+struct Eos {
+  Id id = 0;
+  std::string title;
+  EosKind kind = EosKind::LinearPolynomial;
+  std::variant<kernels::eos::LinearPolynomialParams, kernels::eos::GruneisenParams> params;
+  SourceLoc loc;
+};
+
+/// *HOURGLASS (or the *CONTROL_HOURGLASS default). IHQ and QM hold LS-DYNA's defaults.
+struct Hourglass {
+  Id id = 0;
+  int ihq = 1;
+  Real qm = 0.1;
+  int ibq = 0;
+  Real q1 = 1.5, q2 = 0.06, qb = 0.1, qw = 0.1;
+};
+
+/// One ply of *PART_COMPOSITE.
+struct Ply {
+  Index material = kInvalidIndex;
+  Real thickness = 0;
+  Real beta = 0;    ///< material angle (deg)
+  Index thermal_material = kInvalidIndex;
+};
+
+struct Part {
+  Id id = 0;
+  std::string title;
+  Index section = kInvalidIndex;
+  Index material = kInvalidIndex;
+  Index eos = kInvalidIndex;        ///< -1 when EOSID = 0
+  Index hourglass = kInvalidIndex;  ///< -1 when HGID = 0 (use control default)
+  int adpopt = 0;
+  bool composite = false;           ///< from *PART_COMPOSITE
+  std::vector<Ply> plies;           ///< *PART_COMPOSITE layers, bottom to top
+  SourceLoc loc;
+};
+
+/// *DEFINE_CURVE with SFA/SFO/OFFA/OFFO already applied to `a` and `o`.
+struct Curve {
+  Id id = 0;
+  std::string title;
+  int sidr = 0;
+  std::vector<Real> a, o;
+  /// Linear interpolation; constant extrapolation beyond the ends (LS-DYNA's behaviour).
+  Real eval(Real x) const;
+};
+
+struct NodeSet { Id id = 0; std::vector<Index> nodes; };
+struct PartSet { Id id = 0; std::vector<Index> parts; };
+struct SegmentSet { Id id = 0; std::vector<std::array<Index, 4>> segments; };
+struct ShellSet { Id id = 0; std::vector<Index> shells; };
+struct Box { Id id = 0; Vec3 min = Vec3::Zero(), max = Vec3::Zero(); };
+struct Vector { Id id = 0; Vec3 tail = Vec3::Zero(), head = Vec3::Zero(); };
+
+/// *BOUNDARY_SPC_NODE/_SET: `dof` bits 0..5 = DOFX DOFY DOFZ DOFRX DOFRY DOFRZ.
+struct Spc { Index node = kInvalidIndex; std::uint8_t dof = 0; };
+
+enum class MotionTarget { Node, NodeSet, RigidPart };
+/// *BOUNDARY_PRESCRIBED_MOTION_*.
+struct PrescribedMotion {
+  MotionTarget target = MotionTarget::Node;
+  Index index = kInvalidIndex;   ///< node, node set or part index
+  int dof = 0;                   ///< DOF as LS-DYNA codes it (1 x, 2 y, 3 z, 4 vector, 5-7 rot ...)
+  int vad = 0;                   ///< VAD: 0 velocity, 1 acceleration, 2 displacement
+  Index curve = kInvalidIndex;
+  Real sf = 1;                   ///< SF
+  Vec3 direction = Vec3::Zero(); ///< for DOF 4 / 8 (from VID)
+  Real death = 1e28, birth = 0;
+  SourceLoc loc;
+};
+
+/// *BOUNDARY_SPH_SYMMETRY_PLANE: plane through `point` with outward-from-fluid normal `normal`.
+struct SphSymmetryPlane { Vec3 tail = Vec3::Zero(), head = Vec3::Zero(); };
+
+/// *LOAD_BODY_X/Y/Z: acceleration a(t) = -SF * curve(t) along `axis` (LS-DYNA sign convention).
+struct BodyLoad { int axis = 2; Index curve = kInvalidIndex; Real sf = 1; Index part_set = kInvalidIndex; };
+
+struct InitialVelocity {
+  Index node_set = kInvalidIndex;  ///< -1: all nodes
+  Index exclude_set = kInvalidIndex;
+  Vec3 v = Vec3::Zero(), vr = Vec3::Zero();
+};
+struct InitialVelocityGeneration {
+  bool is_part_set = false;
+  Index target = kInvalidIndex;    ///< part (or part set); -1 with id 0 = all
+  Real omega = 0;
+  Vec3 v = Vec3::Zero();
+  Vec3 center = Vec3::Zero();
+  Vec3 axis = Vec3::Zero();
+};
+struct InitialNodeVelocity { Index node = kInvalidIndex; Vec3 v = Vec3::Zero(), vr = Vec3::Zero(); };
+
+enum class ContactKind { AutomaticNodesToSurface, AutomaticSurfaceToSurface, TiedNodesToSurface, TiedShellEdgeToSurface };
+/// LS-DYNA set types in contact cards (SSTYP/MSTYP).
+enum class SetType { SegmentSet = 0, ShellSet = 1, PartSet = 2, Part = 3, NodeSet = 4, All = 5, PartSetExempt = 6 };
+struct Contact {
+  Id id = 0;
+  ContactKind kind = ContactKind::AutomaticNodesToSurface;
+  Index ssid = kInvalidIndex, msid = kInvalidIndex;   ///< dense index in the set/part space of the type
+  SetType sstyp = SetType::SegmentSet, mstyp = SetType::SegmentSet;
+  Real fs = 0, fd = 0, dc = 0, vc = 0, vdc = 0;
+  int penchk = 0;
+  Real bt = 0, dt = 1e20;
+  Real sfs = 1, sfm = 1, sst = 0, mst = 0, sfst = 1, sfmt = 1, fsf = 1, vsf = 1;
+  int soft = 0;        ///< optional card A
+  Real sofscl = 0.1;
+  int depth = 2;
+  SourceLoc loc;
+};
+
+struct NodalRigidBody { Id pid = 0; Index node_set = kInvalidIndex; };
+struct ExtraNodes { Index part = kInvalidIndex; std::vector<Index> nodes; };
+struct RigidMerge { Index master = kInvalidIndex, slave = kInvalidIndex; };
+
+/// *DEFINE_ADAPTIVE_SOLID_TO_SPH.
+struct AdaptiveSolidToSph {
+  Id id = 0;
+  Index target = kInvalidIndex; bool is_part_set = false;  ///< IPID / ITYPE
+  int nq = 1;        ///< NQ particles per direction per element
+  Id ipsph = 0, issph = 0;  ///< new SPH part ID and section ID
+  int icpl = 0;      ///< ICPL: 0 not coupled, 1 coupled (bound to the solid)
+  int iopt = 0;      ///< IOPT: 0 when failing, 1 at start
+  Real cpcd = 0;
+};
+
+/// *DEFINE_SPH_TO_SPH_COUPLING.
+struct SphToSphCoupling {
+  Index ssid = kInvalidIndex, msid = kInvalidIndex;
+  int sstyp = 0, mstyp = 0;
+  Real pfact = 1, srad = 1, dfact = 0;
+  int isoft = 0;
+};
+
+struct Termination { Real endtim = 0; Index endcyc = 0; Real dtmin = 0; Real endeng = 0; Real endmas = 1e8; };
+struct TimeStep { Real dtinit = 0; Real tssfac = 0.9; int isdo = 0; Real tslimt = 0; Real dt2ms = 0; Index lctm = kInvalidIndex; int erode = 0; int ms1st = 0; };
+struct ShellControl { Real wrpang = 20; int esort = 0; int irnxx = -1; int istupd = 0; int theory = 2; int bwc = 2; int miter = 1; int proj = 0; int lamsht = 0; };
+struct SphControl {
+  int ncbs = 1; Index boxid = kInvalidIndex; Real dt = 1e20; int idim = 3; int nmneigh = 150;
+  int form = 0; Real start = 0; Real maxv = 1e15; int cont = 0; int deriv = 0; int ini = 0;
+  int ishow = 0; int ierod = 0; int icont = 0; int iavis = 0; int isymp = 100;
+};
+struct BulkViscosity { Real q1 = 1.5, q2 = 0.06; int type = 1; };
+struct EnergyControl { int hgen = 1, rwen = 2, slnten = 1, rylen = 1; };
+struct ContactControl { Real slsfac = 0.1; Real rwpnal = 0; int islchk = 1; int shlthk = 0; int penopt = 1; };
+
+/// One ASCII/binary database request: output interval DT (0 = not requested).
+struct DatabaseRequest { Real dt = 0; int binary = 1; Index lcur = kInvalidIndex; };
+struct OutputRequests {
+  DatabaseRequest d3plot, glstat, matsum, rcforc, nodout, rbdout, sphout, elout;
+  std::vector<Index> history_nodes;    ///< *DATABASE_HISTORY_NODE(_SET), dense node indices
+  std::vector<Index> history_sph;      ///< *DATABASE_HISTORY_SPH, dense particle indices
+  std::vector<Index> history_solids;   ///< *DATABASE_HISTORY_SOLID (for elout)
+};
+
+/// Which physics the deck needs (printed by `pontoon check`, used by the engine's schedule).
+struct Physics {
+  bool sph = false, solids = false, shells = false, rigid = false, contact = false, composites = false;
+};
+
+struct Model {
+  std::string title;
+  Nodes nodes;
+  SolidElements solids;
+  ShellElements shells;
+  SphParticles sph;
+
+  std::vector<Part> parts;          IdMap part_index;
+  std::vector<Section> sections;    IdMap section_index;
+  std::vector<Material> materials;  IdMap material_index;
+  std::vector<Eos> eos;             IdMap eos_index;
+  std::vector<Hourglass> hourglass; IdMap hourglass_index;
+  std::vector<Curve> curves;        IdMap curve_index;
+  std::vector<NodeSet> node_sets;   IdMap node_set_index;
+  std::vector<PartSet> part_sets;   IdMap part_set_index;
+  std::vector<SegmentSet> segment_sets; IdMap segment_set_index;
+  std::vector<ShellSet> shell_sets; IdMap shell_set_index;
+  std::vector<Box> boxes;           IdMap box_index;
+  std::vector<Vector> vectors;      IdMap vector_index;
+
+  std::vector<Spc> spcs;
+  std::vector<PrescribedMotion> prescribed_motions;
+  std::vector<SphSymmetryPlane> sph_symmetry_planes;
+  std::vector<BodyLoad> body_loads;
+  std::vector<InitialVelocity> initial_velocities;
+  std::vector<InitialVelocityGeneration> initial_velocity_generations;
+  std::vector<InitialNodeVelocity> initial_node_velocities;
+  std::vector<Contact> contacts;
+  std::vector<NodalRigidBody> nodal_rigid_bodies;
+  std::vector<ExtraNodes> extra_nodes;
+  std::vector<RigidMerge> rigid_merges;
+  std::vector<AdaptiveSolidToSph> adaptive_solid_to_sph;
+  std::vector<SphToSphCoupling> sph_to_sph_couplings;
+
+  Termination termination;
+  TimeStep timestep;
+  ShellControl shell_control;
+  SphControl sph_control;
+  Hourglass hourglass_default;   ///< *CONTROL_HOURGLASS IHQ/QH (QH in qm)
+  BulkViscosity bulk_viscosity;
+  EnergyControl energy;
+  ContactControl contact_control;
+  OutputRequests output;
+
+  Physics physics;
+};
+
+}  // namespace pontoon::model
