@@ -1,0 +1,2 @@
+add_library(pontoon_state INTERFACE)
+target_link_libraries(pontoon_state INTERFACE pontoon_core)

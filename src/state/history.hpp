@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Scalar time-history records (glstat, matsum, rbdout, nodout, rcforc, sphout, elout).
+///
+/// The engine and the stages fill these at history output times; io/ formats them the way
+/// LS-DYNA writes its ASCII files and binout. Units are the deck's consistent units.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace pontoon::state {
+
+/// Global energies and momenta (glstat).
+struct GlobalSummary {
+  Real kinetic = 0, internal = 0, hourglass = 0, sliding = 0, external_work = 0;
+  Real damping = 0, eroded_kinetic = 0, eroded_internal = 0, eroded_hourglass = 0;
+  Real total = 0;         ///< kinetic + internal + hourglass + sliding + damping (LS-DYNA's total)
+  Real energy_ratio = 1;  ///< total / (initial total + external work)
+  Vec3 momentum = Vec3::Zero();
+  Real mass = 0;
+  Real dt = 0;
+  Id dt_element = 0;      ///< ID of the element/particle controlling dt
+  std::string dt_element_kind;  ///< "solid", "shell", "sph", "rigid", ...
+};
+
+/// Per-part sums (matsum).
+struct PartSummary {
+  Id part = 0;
+  Real internal = 0, kinetic = 0, hourglass = 0, eroded_internal = 0, eroded_kinetic = 0;
+  Vec3 momentum = Vec3::Zero();
+  Vec3 rigid_velocity = Vec3::Zero();
+  Real mass = 0;
+};
+
+/// One rigid body (rbdout).
+struct RigidBodySummary {
+  Id part = 0;
+  Vec3 x = Vec3::Zero(), displacement = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
+  Vec3 omega = Vec3::Zero(), alpha = Vec3::Zero();
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();  ///< resultant applied force/moment
+};
+
+/// One node (nodout).
+struct NodeSummary {
+  Id node = 0;
+  Vec3 displacement = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero(), x = Vec3::Zero();
+};
+
+/// One contact interface (rcforc): resultant force on each side.
+struct ContactSummary {
+  Id contact = 0;
+  Vec3 slave_force = Vec3::Zero(), master_force = Vec3::Zero();
+  Real slave_mass = 0, master_mass = 0;
+};
+
+/// One SPH particle (sphout).
+struct SphSummary {
+  Id particle = 0;
+  Real density = 0, pressure = 0, smoothing_length = 0, internal_energy = 0;
+  Voigt6 stress = Voigt6::Zero();
+  Vec3 v = Vec3::Zero();
+  int neighbours = 0;
+};
+
+/// One solid element (elout).
+struct SolidElementSummary {
+  Id element = 0;
+  Voigt6 stress = Voigt6::Zero();
+  Real effective_plastic_strain = 0;
+  Real pressure = 0;
+};
+
+/// Everything that one history output time carries.
+struct HistorySample {
+  Real time = 0;
+  std::int64_t cycle = 0;
+  GlobalSummary global;
+  std::vector<PartSummary> parts;
+  std::vector<RigidBodySummary> rigid_bodies;
+  std::vector<NodeSummary> nodes;
+  std::vector<ContactSummary> contacts;
+  std::vector<SphSummary> sph;
+  std::vector<SolidElementSummary> solids;
+};
+
+}  // namespace pontoon::state

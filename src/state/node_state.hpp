@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Nodal state of the explicit integrator (Lagrangian nodes; SPH particles live in ParticleSet).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace pontoon::state {
+
+/// Nodal fields, dense node index as in model::Nodes. Velocities are at the half step
+/// t^{n-1/2} between cycles (central differences), positions and accelerations at t^n.
+struct NodeState {
+  std::vector<Vec3> x0;   ///< initial coordinates
+  std::vector<Vec3> x;    ///< current coordinates
+  std::vector<Vec3> v;    ///< velocity
+  std::vector<Vec3> a;    ///< acceleration
+  std::vector<Vec3> f;    ///< force accumulator of the current cycle (zeroed by the engine)
+  std::vector<Real> mass; ///< lumped translational mass
+  std::size_t size() const { return x.size(); }
+};
+
+}  // namespace pontoon::state

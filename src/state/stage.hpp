@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The plug-in API: physics modules contribute stages that the engine schedules.
+///
+/// The engine creates only the stages whose factory says the model needs them, so a deck
+/// without SPH allocates no particle or neighbour memory (docs/time_loop.md gives the order).
+#pragma once
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/types.hpp"
+#include "state/frame.hpp"
+#include "state/history.hpp"
+#include "state/node_state.hpp"
+
+namespace pontoon::model { struct Model; }
+
+namespace pontoon::state {
+
+/// Cycle phases in execution order.
+enum class Phase { PreStep, InternalForce, ContactForce, ExternalForce, RigidBody, Constraint, Update, PostStep };
+
+/// A stable time-step bound and who sets it.
+struct DtBound {
+  Real dt = kInfinity;
+  Id id = 0;              ///< element / particle / part ID
+  std::string_view kind;  ///< "solid", "shell", "sph", ...
+};
+
+struct State;  // shared runtime state, see state/state.hpp
+
+/// What a stage sees each cycle.
+struct StepContext {
+  Real time = 0;       ///< t^n
+  Real dt = 0;         ///< Δt^{n+1/2} (the step being taken)
+  Real dt_prev = 0;    ///< Δt^{n-1/2}
+  std::int64_t cycle = 0;
+  State* state = nullptr;
+};
+
+/// Energies a stage reports (summed by the engine into glstat / matsum).
+struct EnergyTally {
+  Real internal = 0, hourglass = 0, sliding = 0, external_work = 0, damping = 0;
+  Real eroded_internal = 0, eroded_kinetic = 0;
+  /// Per-part internal / hourglass energy; indexed by dense part index (sized by the engine).
+  std::vector<Real>* part_internal = nullptr;
+  std::vector<Real>* part_hourglass = nullptr;
+};
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual std::string_view name() const = 0;
+  virtual Phase phase() const = 0;
+  /// Deterministic order within a phase (lower first).
+  virtual int order() const { return 0; }
+  /// Hot path: no allocation, no lookups by name.
+  virtual void run(StepContext& ctx) = 0;
+  /// Called once after all stages are created and initial conditions are set.
+  virtual void initialize(StepContext& ctx) {}
+  virtual DtBound stable_dt(const StepContext& ctx) const { return {}; }
+  virtual void tally_energy(EnergyTally& e) const {}
+  virtual void contribute_frame(Frame& frame) const {}
+  virtual void contribute_history(HistorySample& h) const {}
+  /// Non-empty: the run must stop (negative volume, NaN, ...). Message names element/part/cycle.
+  virtual std::string health_check(const StepContext& ctx) const { return {}; }
+};
+
+class StageFactory {
+ public:
+  virtual ~StageFactory() = default;
+  virtual std::string_view name() const = 0;
+  virtual bool needed_by(const model::Model& m) const = 0;
+  virtual std::vector<std::unique_ptr<Stage>> create(const model::Model& m, State& s) const = 0;
+};
+
+/// The explicit list of factories (filled by app/register_all.cpp; no static-init magic).
+class StageRegistry {
+ public:
+  void add(std::unique_ptr<StageFactory> f) { factories_.push_back(std::move(f)); }
+  const std::vector<std::unique_ptr<StageFactory>>& factories() const { return factories_; }
+
+ private:
+  std::vector<std::unique_ptr<StageFactory>> factories_;
+};
+
+}  // namespace pontoon::state
