@@ -1,0 +1,28 @@
+<keyword name="*BOUNDARY_PRESCRIBED_MOTION_SET" support="simulated">
+  <doc>Imposed velocity (VAD 0), acceleration (1) or displacement (2) from curve LCID on node sets. DOF 1-3 translations, 4 along vector VID, 5-7 rotations, 8 rotation about VID. DEATH blank or 0 means 1e28. The second line exists only for relative-displacement or node-to-node motion.</doc>
+  <option name="ID">
+    <card name="id">
+      <field name="ID" type="int" width="10"/>
+      <field name="HEADING" type="string" width="70"/>
+    </card>
+  </option>
+  <repeat name="motions">
+    <card name="1">
+      <field name="NSID" type="int" width="10" required="true"/>
+      <field name="DOF" type="int" width="10" default="0"/>
+      <field name="VAD" type="int" width="10" default="0" allowed="0 1 2 3 4"/>
+      <field name="LCID" type="int" width="10"/>
+      <field name="SF" type="real" width="10" default="1.0"/>
+      <field name="VID" type="int" width="10" default="0"/>
+      <field name="DEATH" type="real" width="10" default="1.0e28"/>
+      <field name="BIRTH" type="real" width="10" default="0.0"/>
+    </card>
+    <card name="2" when="abs(DOF) in (9, 10, 11) or VAD == 4">
+      <field name="OFFSET1" type="real" width="10" default="0.0"/>
+      <field name="OFFSET2" type="real" width="10" default="0.0"/>
+      <field name="LRB" type="int" width="10" default="0"/>
+      <field name="NODE1" type="int" width="10" default="0"/>
+      <field name="NODE2" type="int" width="10" default="0"/>
+    </card>
+  </repeat>
+</keyword>

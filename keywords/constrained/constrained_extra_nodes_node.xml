@@ -1,0 +1,10 @@
+<keyword name="*CONSTRAINED_EXTRA_NODES_NODE" support="simulated">
+  <doc>Adds single nodes to rigid part PID. IFLAG=1 updates the rigid body's mass properties with the nodal masses.</doc>
+  <repeat name="nodes">
+    <card name="1">
+      <field name="PID" type="int" width="10" required="true"/>
+      <field name="NID" type="int" width="10" required="true"/>
+      <field name="IFLAG" type="int" width="10" default="0" allowed="0 1"/>
+    </card>
+  </repeat>
+</keyword>

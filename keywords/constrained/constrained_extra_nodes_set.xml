@@ -1,0 +1,10 @@
+<keyword name="*CONSTRAINED_EXTRA_NODES_SET" support="simulated">
+  <doc>Adds the nodes of set NSID to rigid part PID. IFLAG=1 updates the rigid body's mass properties with the nodal masses.</doc>
+  <repeat name="sets">
+    <card name="1">
+      <field name="PID" type="int" width="10" required="true"/>
+      <field name="NSID" type="int" width="10" required="true"/>
+      <field name="IFLAG" type="int" width="10" default="0" allowed="0 1"/>
+    </card>
+  </repeat>
+</keyword>

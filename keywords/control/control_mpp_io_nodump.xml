@@ -1,0 +1,3 @@
+<keyword name="*CONTROL_MPP_IO_NODUMP" support="parsed">
+  <doc>MPP: suppress restart dump files; no cards.</doc>
+</keyword>

@@ -1,0 +1,11 @@
+<keyword name="*DATABASE_NODOUT" support="simulated">
+  <doc>ASCII/binout output for the nodes of *DATABASE_HISTORY_NODE every DT. OPTION1/OPTION2: interval and BINARY flag of the high-frequency file.</doc>
+  <card name="1">
+    <field name="DT" type="real" width="10" default="0.0" doc="0 means no output"/>
+    <field name="BINARY" type="int" width="10" default="0" allowed="0 1 2 3" doc="0 means the platform default"/>
+    <field name="LCUR" type="int" width="10" default="0"/>
+    <field name="IOOPT" type="int" width="10" default="1" allowed="0 1 2 3" doc="0 means 1"/>
+    <field name="OPTION1" type="real" width="10" default="0.0" doc="DTHF: interval of the high-frequency file"/>
+    <field name="OPTION2" type="int" width="10" default="0" doc="BINHF: its BINARY flag"/>
+  </card>
+</keyword>

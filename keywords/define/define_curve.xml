@@ -1,0 +1,24 @@
+<keyword name="*DEFINE_CURVE" support="simulated" id_pool="curve">
+  <doc>Load curve: header line, then abscissa/ordinate pairs. Values used are SFA*(A+OFFA) and SFO*(O+OFFO); SFA and SFO blank or 0 mean 1.</doc>
+  <option name="TITLE">
+    <card name="title" fixed_width="true">
+      <field name="TITLE" type="string" width="80"/>
+    </card>
+  </option>
+  <card name="1">
+    <field name="LCID" type="int" width="10" required="true"/>
+    <field name="SIDR" type="int" width="10" default="0" allowed="0 1 2"/>
+    <field name="SFA" type="real" width="10" default="1.0"/>
+    <field name="SFO" type="real" width="10" default="1.0"/>
+    <field name="OFFA" type="real" width="10" default="0.0"/>
+    <field name="OFFO" type="real" width="10" default="0.0"/>
+    <field name="DATTYP" type="int" width="10" default="0"/>
+    <field name="LCINT" type="int" width="10" default="0"/>
+  </card>
+  <repeat name="points">
+    <card name="point">
+      <field name="A1" type="real" width="20" default="0.0"/>
+      <field name="O1" type="real" width="20" default="0.0"/>
+    </card>
+  </repeat>
+</keyword>

@@ -1,0 +1,38 @@
+<keyword name="*ELEMENT_SHELL" support="simulated" id_pool="element_shell">
+  <doc>Shell elements, one line per element (triangle: N4=N3; N5-N8 only for 8-node shells). THICKNESS, BETA and MCID add a line with nodal thicknesses and a material angle (BETA) or coordinate-system ID (MCID); OFFSET adds a line with the reference-surface offset.</doc>
+  <option name="THICKNESS"/>
+  <option name="BETA"/>
+  <option name="MCID"/>
+  <option name="OFFSET"/>
+  <repeat name="elements">
+    <card name="element">
+      <field name="EID" type="int" width="8" required="true"/>
+      <field name="PID" type="int" width="8" required="true"/>
+      <field name="N1" type="int" width="8"/>
+      <field name="N2" type="int" width="8"/>
+      <field name="N3" type="int" width="8"/>
+      <field name="N4" type="int" width="8"/>
+      <field name="N5" type="int" width="8"/>
+      <field name="N6" type="int" width="8"/>
+      <field name="N7" type="int" width="8"/>
+      <field name="N8" type="int" width="8"/>
+    </card>
+    <card name="thickness" when="(OPTION(THICKNESS) or OPTION(BETA)) and not OPTION(MCID)">
+      <field name="THIC1" type="real" width="16"/>
+      <field name="THIC2" type="real" width="16"/>
+      <field name="THIC3" type="real" width="16"/>
+      <field name="THIC4" type="real" width="16"/>
+      <field name="BETA" type="real" width="16"/>
+    </card>
+    <card name="thickness_mcid" when="OPTION(MCID)">
+      <field name="THIC1" type="real" width="16"/>
+      <field name="THIC2" type="real" width="16"/>
+      <field name="THIC3" type="real" width="16"/>
+      <field name="THIC4" type="real" width="16"/>
+      <field name="MCID" type="int" width="16"/>
+    </card>
+    <card name="offset" when="OPTION(OFFSET)">
+      <field name="OFFSET" type="real" width="16"/>
+    </card>
+  </repeat>
+</keyword>

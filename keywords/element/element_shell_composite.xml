@@ -1,0 +1,27 @@
+<keyword name="*ELEMENT_SHELL_COMPOSITE" support="simulated" id_pool="element_shell">
+  <doc>One composite shell element per keyword: the element line, then ply lines (two plies per line: material, thickness, angle, ply ID) up to the next keyword.</doc>
+  <card name="element">
+    <field name="EID" type="int" width="8" required="true"/>
+    <field name="PID" type="int" width="8" required="true"/>
+    <field name="N1" type="int" width="8"/>
+    <field name="N2" type="int" width="8"/>
+    <field name="N3" type="int" width="8"/>
+    <field name="N4" type="int" width="8"/>
+    <field name="N5" type="int" width="8"/>
+    <field name="N6" type="int" width="8"/>
+    <field name="N7" type="int" width="8"/>
+    <field name="N8" type="int" width="8"/>
+  </card>
+  <repeat name="plies">
+    <card name="plies">
+      <field name="MID1" type="int" width="10"/>
+      <field name="THICK1" type="real" width="10"/>
+      <field name="B1" type="real" width="10"/>
+      <field name="PLYID1" type="int" width="10"/>
+      <field name="MID2" type="int" width="10"/>
+      <field name="THICK2" type="real" width="10"/>
+      <field name="B2" type="real" width="10"/>
+      <field name="PLYID2" type="int" width="10"/>
+    </card>
+  </repeat>
+</keyword>

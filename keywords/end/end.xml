@@ -1,0 +1,3 @@
+<keyword name="*END" support="simulated">
+  <doc>End of input; lines after it are not read.</doc>
+</keyword>

@@ -1,0 +1,18 @@
+<keyword name="*HOURGLASS" support="simulated" id_pool="hourglass">
+  <doc>Hourglass control and bulk viscosity for parts that name this HGID. IHQ blank or 0 means 1; QB/VDC and QW default to QM.</doc>
+  <option name="TITLE">
+    <card name="title" fixed_width="true">
+      <field name="TITLE" type="string" width="80"/>
+    </card>
+  </option>
+  <card name="1">
+    <field name="HGID" type="int" width="10" required="true"/>
+    <field name="IHQ" type="int" width="10" default="1"/>
+    <field name="QM" type="real" width="10" default="0.1"/>
+    <field name="IBQ" type="int" width="10" doc="not used"/>
+    <field name="Q1" type="real" width="10" default="1.5"/>
+    <field name="Q2" type="real" width="10" default="0.06"/>
+    <field name="QB/VDC" type="real" width="10" default="0.1"/>
+    <field name="QW" type="real" width="10" default="0.1"/>
+  </card>
+</keyword>

@@ -1,0 +1,10 @@
+<keyword name="*INITIAL_TEMPERATURE_NODE" support="parsed">
+  <doc>Initial temperature of nodes.</doc>
+  <repeat name="temperatures">
+    <card name="1">
+      <field name="NID" type="int" width="10" default="0"/>
+      <field name="TEMP" type="real" width="10" default="0.0"/>
+      <field name="LOC" type="int" width="10" default="0"/>
+    </card>
+  </repeat>
+</keyword>

@@ -1,0 +1,26 @@
+<keyword name="*INITIAL_VELOCITY" support="simulated">
+  <doc>Initial translational and rotational velocity of a node set (NSID 0 or blank: all nodes); nodes of NSIDEX get the third line's velocities.</doc>
+  <card name="1">
+    <field name="NSID" type="int" width="10" default="0"/>
+    <field name="NSIDEX" type="int" width="10" default="0"/>
+    <field name="BOXID" type="int" width="10" default="0"/>
+    <field name="IRIGID" type="int" width="10" default="0"/>
+    <field name="ICID" type="int" width="10" default="0"/>
+  </card>
+  <card name="2">
+    <field name="VX" type="real" width="10" default="0.0"/>
+    <field name="VY" type="real" width="10" default="0.0"/>
+    <field name="VZ" type="real" width="10" default="0.0"/>
+    <field name="VXR" type="real" width="10" default="0.0"/>
+    <field name="VYR" type="real" width="10" default="0.0"/>
+    <field name="VZR" type="real" width="10" default="0.0"/>
+  </card>
+  <card name="3" when="NSIDEX &gt; 0">
+    <field name="VXE" type="real" width="10" default="0.0"/>
+    <field name="VYE" type="real" width="10" default="0.0"/>
+    <field name="VZE" type="real" width="10" default="0.0"/>
+    <field name="VXRE" type="real" width="10" default="0.0"/>
+    <field name="VYRE" type="real" width="10" default="0.0"/>
+    <field name="VZRE" type="real" width="10" default="0.0"/>
+  </card>
+</keyword>

@@ -1,0 +1,91 @@
+<keyword name="*MAT_ENHANCED_COMPOSITE_DAMAGE" support="simulated" id_pool="material">
+  <doc>Orthotropic composite with Chang-Chang (CRIT=54) or Tsai-Wu (CRIT=55) failure. Blank CRIT means 54 under *MAT_054 and this name, 55 under *MAT_055. Cards 7 to 9 may be omitted. PFL blank means 100, TSMD blank means 0.90.</doc>
+  <alias name="*MAT_054"/>
+  <alias name="*MAT_055"/>
+  <option name="TITLE">
+    <card name="title" fixed_width="true">
+      <field name="TITLE" type="string" width="80"/>
+    </card>
+  </option>
+  <card name="1">
+    <field name="MID" type="int" width="10" required="true"/>
+    <field name="RO" type="real" width="10" required="true"/>
+    <field name="EA" type="real" width="10"/>
+    <field name="EB" type="real" width="10"/>
+    <field name="EC" type="real" width="10"/>
+    <field name="PRBA" type="real" width="10"/>
+    <field name="PRCA" type="real" width="10"/>
+    <field name="PRCB" type="real" width="10"/>
+  </card>
+  <card name="2">
+    <field name="GAB" type="real" width="10"/>
+    <field name="GBC" type="real" width="10"/>
+    <field name="GCA" type="real" width="10"/>
+    <field name="KF" type="real" width="10"/>
+    <field name="AOPT" type="real" width="10" default="0.0"/>
+    <field name="2WAY" type="real" width="10" default="0.0"/>
+    <field name="TI" type="real" width="10" default="0.0"/>
+  </card>
+  <card name="3">
+    <field name="XP" type="real" width="10"/>
+    <field name="YP" type="real" width="10"/>
+    <field name="ZP" type="real" width="10"/>
+    <field name="A1" type="real" width="10"/>
+    <field name="A2" type="real" width="10"/>
+    <field name="A3" type="real" width="10"/>
+    <field name="MANGLE" type="real" width="10"/>
+  </card>
+  <card name="4">
+    <field name="V1" type="real" width="10"/>
+    <field name="V2" type="real" width="10"/>
+    <field name="V3" type="real" width="10"/>
+    <field name="D1" type="real" width="10"/>
+    <field name="D2" type="real" width="10"/>
+    <field name="D3" type="real" width="10"/>
+    <field name="DFAILM" type="real" width="10"/>
+    <field name="DFAILS" type="real" width="10"/>
+  </card>
+  <card name="5">
+    <field name="TFAIL" type="real" width="10"/>
+    <field name="ALPH" type="real" width="10"/>
+    <field name="SOFT" type="real" width="10" default="1.0"/>
+    <field name="FBRT" type="real" width="10" default="0.0"/>
+    <field name="YCFAC" type="real" width="10" default="2.0"/>
+    <field name="DFAILT" type="real" width="10" default="0.0"/>
+    <field name="DFAILC" type="real" width="10"/>
+    <field name="EFS" type="real" width="10"/>
+  </card>
+  <card name="6">
+    <field name="XC" type="real" width="10"/>
+    <field name="XT" type="real" width="10"/>
+    <field name="YC" type="real" width="10"/>
+    <field name="YT" type="real" width="10"/>
+    <field name="SC" type="real" width="10"/>
+    <field name="CRIT" type="real" width="10" default="54.0" allowed="0.0 54.0 55.0"/>
+    <field name="BETA" type="real" width="10" default="0.0"/>
+  </card>
+  <card name="7" optional="true">
+    <field name="PFL" type="real" width="10" default="100.0"/>
+    <field name="EPSF" type="real" width="10"/>
+    <field name="EPSR" type="real" width="10"/>
+    <field name="TSMD" type="real" width="10" default="0.9"/>
+    <field name="SOFT2" type="real" width="10" default="1.0"/>
+  </card>
+  <card name="8" optional="true">
+    <field name="SLIMT1" type="real" width="10"/>
+    <field name="SLIMC1" type="real" width="10"/>
+    <field name="SLIMT2" type="real" width="10"/>
+    <field name="SLIMC2" type="real" width="10"/>
+    <field name="SLIMS" type="real" width="10"/>
+    <field name="NCYRED" type="real" width="10"/>
+    <field name="SOFTG" type="real" width="10" default="1.0"/>
+  </card>
+  <card name="9" optional="true">
+    <field name="LCXC" type="int" width="10"/>
+    <field name="LCXT" type="int" width="10"/>
+    <field name="LCYC" type="int" width="10"/>
+    <field name="LCYT" type="int" width="10"/>
+    <field name="LCSC" type="int" width="10"/>
+    <field name="DT" type="real" width="10"/>
+  </card>
+</keyword>

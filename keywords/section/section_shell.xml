@@ -1,0 +1,82 @@
+<keyword name="*SECTION_SHELL" support="simulated" id_pool="section">
+  <doc>Shell section. ICOMP=1 reads one material angle per through-thickness point, eight per line (up to 32 points modelled). MISC adds a thickness scale line. User-element data lines (ELFORM 101-105) past the first are not modelled.</doc>
+  <option name="TITLE">
+    <card name="title" fixed_width="true">
+      <field name="TITLE" type="string" width="80"/>
+    </card>
+  </option>
+  <option name="MISC"/>
+  <card name="1">
+    <field name="SECID" type="int" width="10" required="true"/>
+    <field name="ELFORM" type="int" width="10" default="2"/>
+    <field name="SHRF" type="real" width="10" default="1.0"/>
+    <field name="NIP" type="real" width="10" default="2.0" doc="integer count; blank or 0 means 2 (real-typed as in the LS-DYNA manual)"/>
+    <field name="PROPT" type="real" width="10" default="1.0"/>
+    <field name="QR/IRID" type="real" width="10" default="0.0"/>
+    <field name="ICOMP" type="int" width="10" default="0" allowed="0 1"/>
+    <field name="SETYP" type="int" width="10" default="1" allowed="0 1 2 3"/>
+  </card>
+  <card name="2">
+    <field name="T1" type="real" width="10" default="0.0"/>
+    <field name="T2" type="real" width="10" default="0.0"/>
+    <field name="T3" type="real" width="10" default="0.0"/>
+    <field name="T4" type="real" width="10" default="0.0"/>
+    <field name="NLOC" type="real" width="10" default="0.0"/>
+    <field name="MAREA" type="real" width="10" default="0.0"/>
+    <field name="IDOF" type="real" width="10" default="0.0"/>
+    <field name="EDGSET" type="int" width="10" default="0"/>
+  </card>
+  <card name="misc" when="OPTION(MISC)">
+    <field name="THKSCL" type="real" width="10" default="1.0"/>
+  </card>
+  <card name="angles1" when="ICOMP == 1">
+    <field name="B1" type="real" width="10"/>
+    <field name="B2" type="real" width="10"/>
+    <field name="B3" type="real" width="10"/>
+    <field name="B4" type="real" width="10"/>
+    <field name="B5" type="real" width="10"/>
+    <field name="B6" type="real" width="10"/>
+    <field name="B7" type="real" width="10"/>
+    <field name="B8" type="real" width="10"/>
+  </card>
+  <card name="angles2" when="ICOMP == 1 and NIP &gt; 8">
+    <field name="B9" type="real" width="10"/>
+    <field name="B10" type="real" width="10"/>
+    <field name="B11" type="real" width="10"/>
+    <field name="B12" type="real" width="10"/>
+    <field name="B13" type="real" width="10"/>
+    <field name="B14" type="real" width="10"/>
+    <field name="B15" type="real" width="10"/>
+    <field name="B16" type="real" width="10"/>
+  </card>
+  <card name="angles3" when="ICOMP == 1 and NIP &gt; 16">
+    <field name="B17" type="real" width="10"/>
+    <field name="B18" type="real" width="10"/>
+    <field name="B19" type="real" width="10"/>
+    <field name="B20" type="real" width="10"/>
+    <field name="B21" type="real" width="10"/>
+    <field name="B22" type="real" width="10"/>
+    <field name="B23" type="real" width="10"/>
+    <field name="B24" type="real" width="10"/>
+  </card>
+  <card name="angles4" when="ICOMP == 1 and NIP &gt; 24">
+    <field name="B25" type="real" width="10"/>
+    <field name="B26" type="real" width="10"/>
+    <field name="B27" type="real" width="10"/>
+    <field name="B28" type="real" width="10"/>
+    <field name="B29" type="real" width="10"/>
+    <field name="B30" type="real" width="10"/>
+    <field name="B31" type="real" width="10"/>
+    <field name="B32" type="real" width="10"/>
+  </card>
+  <card name="user" when="ELFORM in (101, 102, 103, 104, 105)">
+    <field name="NIPP" type="int" width="10" default="0"/>
+    <field name="NXDOF" type="int" width="10" default="0"/>
+    <field name="IUNF" type="int" width="10" default="0"/>
+    <field name="IHGF" type="int" width="10" default="0"/>
+    <field name="ITAJ" type="int" width="10" default="0"/>
+    <field name="LMC" type="int" width="10" default="0"/>
+    <field name="NHSV" type="int" width="10" default="0"/>
+    <field name="ILOC" type="int" width="10" default="0"/>
+  </card>
+</keyword>
