@@ -58,6 +58,8 @@ struct PiecewiseLinearParams {
 /// *MAT_RIGID (*MAT_020).
 struct RigidParams {
   Real ro = 0, e = 0, pr = 0;
+  Index spcnid = kInvalidIndex;   ///< SPCNID (dense node index, abs(CMO)=2)
+  Real xspc = 0, yspc = 0, zspc = 0;  ///< constraint point (abs(CMO)=2)
   Real cmo = 0;   ///< CMO: +1 constrain in global dirs, -1 local, 0 none
   Real con1 = 0;  ///< CON1: translational constraint code (CMO=+1) or SPC code
   Real con2 = 0;  ///< CON2: rotational constraint code
@@ -80,6 +82,12 @@ struct CompositeDamageParams {
   Real pfl = 0, epsf = 0, epsr = 0, tsmd = 0, soft2 = 0;
   Real slimt1 = 0, slimc1 = 0, slimt2 = 0, slimc2 = 0, slims = 0, ncyred = 0, softg = 0;
   Real dfails = 0;
+  Real dfailm = 0;                   ///< DFAILM: max matrix strain
+  Real twoway = 0;                   ///< 2WAY
+  Real ti = 0;                       ///< TI: transversely isotropic (solids)
+  Index lcxc = kInvalidIndex, lcxt = kInvalidIndex, lcyc = kInvalidIndex, lcyt = kInvalidIndex,
+        lcsc = kInvalidIndex;        ///< card 9: strength-vs-rate curves (dense curve index)
+  Real dt = 0;                       ///< card 9 DT: strain-rate averaging
 };
 
 }  // namespace pontoon::kernels::material

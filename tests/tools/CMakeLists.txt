@@ -1,0 +1,19 @@
+# Tests of the Python tools in tools/ (label: tools).  They need only Debian's python3
+# (standard library), not the C++ build.
+find_program(PONTOON_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PONTOON_PYTHON3)
+  find_program(PONTOON_PYTHON3 NAMES python3)
+endif()
+if(NOT PONTOON_PYTHON3)
+  message(STATUS "python3 not found: tests/tools skipped")
+  return()
+endif()
+
+foreach(tool IN ITEMS water_entry wedge_deck gen_big_deck)
+  add_test(NAME tools.${tool}
+           COMMAND ${PONTOON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_${tool}.py)
+  set_tests_properties(tools.${tool} PROPERTIES
+    LABELS tools
+    TIMEOUT 120
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endforeach()

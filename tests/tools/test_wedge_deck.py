@@ -1,0 +1,367 @@
+#!/usr/bin/python3
+"""tools/wedge_deck: particle and part counts, key cards, geometry, and option checks."""
+
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+TOOL = os.path.join(ROOT, "tools", "wedge_deck")
+sys.path.insert(0, HERE)
+
+import deck_reader as dr  # noqa: E402
+
+
+def load_tool():
+    """The wedge_deck script as a module, to run many option checks in one process."""
+    import importlib.machinery
+    import importlib.util
+    loader = importlib.machinery.SourceFileLoader("wedge_deck_cli", TOOL)
+    spec = importlib.util.spec_from_loader("wedge_deck_cli", loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+def run_in_process(module, args):
+    """(exit status, stderr text) of module.main(args)."""
+    import contextlib
+    import io
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        try:
+            status = module.main(args)
+        except SystemExit as exc:
+            status = exc.code
+    return status, err.getvalue()
+
+BASE = ["--deadrise", "30", "--half-breadth", "0.1"]
+RHO = 1000.0
+
+
+def run(args, expect_ok=True):
+    proc = subprocess.run([TOOL] + args, capture_output=True, text=True)
+    if expect_ok and proc.returncode != 0:
+        raise AssertionError("wedge_deck %s failed:\n%s" % (" ".join(args), proc.stderr))
+    return proc
+
+
+class DeckCase(unittest.TestCase):
+    tmp = None
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def make(self, name, args):
+        path = os.path.join(self.tmp.name, name)
+        run(BASE + args + ["-o", path, "-q"])
+        return path, dr.read_deck(path)
+
+    def part_ids(self, blocks):
+        ids = []
+        for kw, lines in blocks:
+            if kw == "PART":
+                ids.append(int(lines[1][0:10]))
+        return sorted(ids)
+
+    def sph_counts(self, blocks):
+        counts = {}
+        for _, pid, _ in dr.sph_elements(blocks):
+            counts[pid] = counts.get(pid, 0) + 1
+        return counts
+
+    def card(self, blocks, keyword, index=0, line=0):
+        return dr.cards(blocks, keyword)[index][line]
+
+    def keywords(self, blocks):
+        return [kw for kw, _ in blocks]
+
+
+class TestTwoD(DeckCase):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.path = os.path.join(cls.tmp.name, "v2.k")
+        run(BASE + ["--dim", "2", "--scheme", "vgms", "--dense-size", "M2", "-o", cls.path, "-q"])
+        cls.blocks = dr.read_deck(cls.path)
+
+    def test_counts(self):
+        # half tank 0.36 m x 0.344 m (0.345 rounded down to 2 mm); dense layer 24 mm
+        self.assertEqual(self.sph_counts(self.blocks), {2: 480 * 32, 3: 180 * 160})
+        self.assertEqual(self.part_ids(self.blocks), [1, 2, 3])
+        masses = {pid: m for _, pid, m in dr.sph_elements(self.blocks)}
+        self.assertAlmostEqual(masses[2], RHO * 0.75e-3 ** 2, delta=1e-12)
+        self.assertAlmostEqual(masses[3], RHO * 2.0e-3 ** 2, delta=1e-12)
+
+    def test_plane_strain_cards(self):
+        sph = self.card(self.blocks, "CONTROL_SPH")
+        self.assertEqual(sph[3], "2")                     # IDIM
+        kws = self.keywords(self.blocks)
+        self.assertIn("LOAD_BODY_Y", kws)                 # vertical axis is y in 2-D
+        self.assertNotIn("LOAD_BODY_Z", kws)
+        vel = self.card(self.blocks, "INITIAL_VELOCITY_GENERATION")
+        self.assertEqual((vel[0], vel[1]), ("1", "2"))   # wedge part
+        self.assertEqual(float(vel[4]), -1.281)           # VY
+        rigid = dr.cards(self.blocks, "MAT_RIGID")[0]
+        self.assertEqual([float(v) for v in rigid[1][:3]], [1.0, 6.0, 7.0])
+        shell = self.card(self.blocks, "SECTION_SHELL")
+        self.assertEqual(shell[1], "13")
+        nodes = dr.nodes(self.blocks)
+        self.assertTrue(all(z == 0.0 for _, _, z in nodes.values()))
+
+    def test_wedge_mass_per_metre(self):
+        ro = float(self.card(self.blocks, "MAT_RIGID")[1])
+        nodes = dr.nodes(self.blocks)
+        area = 0.0
+        for _, pid, ns in dr.elements(self.blocks, "ELEMENT_SHELL", 4):
+            if pid != 1:
+                continue
+            p = [nodes[n] for n in ns]
+            a = 0.5 * sum(p[i][0] * p[(i + 1) % 4][1] - p[(i + 1) % 4][0] * p[i][1]
+                          for i in range(4))
+            self.assertGreater(a, 0.0)
+            area += a
+        self.assertAlmostEqual(ro * area, 1.639 / (2 * 0.333), delta=1e-6)
+        # the wetted face passes through the keel point on the free surface
+        self.assertIn((0.0, 0.0, 0.0), set(nodes.values()))
+
+    def test_header_and_format(self):
+        with open(self.path) as fh:
+            text = fh.read()
+        self.assertTrue(text.startswith("$ pontoon deck: v2.k"))
+        header = text[:text.index("*KEYWORD")]
+        joined = " ".join(" ".join(ln[1:].split()) for ln in header.splitlines())
+        self.assertTrue("generated by: tools/wedge_deck --deadrise 30 --half-breadth 0.1 --dim 2 "
+                        "--scheme vgms --dense-size M2 -o " in joined, joined[:400])
+        for line in header.splitlines():
+            self.assertTrue(line.startswith("$") and len(line) <= 80, line)
+        self.assertTrue(text.rstrip().endswith("*END"))
+        kw = None
+        for line in text.splitlines():
+            if line.startswith("*"):
+                kw = line
+                continue
+            if line.startswith("$"):
+                continue
+            self.assertLessEqual(len(line), 80, line)
+            if kw == "*NODE":
+                self.assertEqual(len(line), 8 + 3 * 16, line)
+            elif kw == "*ELEMENT_SPH":
+                self.assertEqual(len(line), 8 + 8 + 16, line)
+
+
+class TestThreeD(DeckCase):
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.path = os.path.join(cls.tmp.name, "v3.k")
+        run(BASE + ["--dim", "3", "--scheme", "vgms", "--dense-dx", "0.0015", "--coarse-dx",
+                    "0.004", "--thickness", "0.012", "-o", cls.path, "-q"])
+        cls.blocks = dr.read_deck(cls.path)
+
+    def test_counts_and_masses(self):
+        # dense 1.5 mm: 240 x 16 x 8; coarse 4 mm: 90 x 80 x 3 (depth 0.344 m)
+        self.assertEqual(self.sph_counts(self.blocks), {2: 240 * 16 * 8, 3: 90 * 80 * 3})
+        total = sum(m for _, _, m in dr.sph_elements(self.blocks))
+        self.assertAlmostEqual(total, RHO * 0.36 * 0.344 * 0.012, delta=1e-9)
+
+    def test_slice_cards(self):
+        sph = self.card(self.blocks, "CONTROL_SPH")
+        self.assertEqual(sph[3], "3")
+        planes = dr.cards(self.blocks, "BOUNDARY_SPH_SYMMETRY_PLANE")[0]
+        self.assertEqual(len(planes), 5)  # keel plane, tank wall, bottom, two slice planes
+        normals = {tuple(round(float(h) - float(t), 9) for t, h in zip(p[0:3], p[3:6]))
+                   for p in planes}
+        self.assertEqual(normals, {(1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0),
+                                   (0.0, 1.0, 0.0), (0.0, -1.0, 0.0)})
+        self.assertIn("LOAD_BODY_Z", self.keywords(self.blocks))
+        vel = self.card(self.blocks, "INITIAL_VELOCITY_GENERATION")
+        self.assertEqual(float(vel[5]), -1.281)           # VZ
+        rigid = dr.cards(self.blocks, "MAT_RIGID")[0]
+        self.assertEqual([float(v) for v in rigid[1][:3]], [1.0, 4.0, 7.0])
+        contacts = dr.cards(self.blocks, "CONTACT_AUTOMATIC_NODES_TO_SURFACE_ID")
+        self.assertEqual(len(contacts), 2)
+        for c, pid in zip(contacts, (2, 3)):
+            self.assertEqual(c[1][:4], [str(pid), "1", "3", "3"])
+        eos = self.card(self.blocks, "EOS_GRUNEISEN")
+        self.assertEqual([float(v) for v in eos[1:6]], [1647.0, 1.921, 0.0, 0.0, 0.35])
+        term = self.card(self.blocks, "CONTROL_TERMINATION")
+        self.assertEqual(float(term[0]), 0.05)
+        d3 = self.card(self.blocks, "DATABASE_BINARY_D3PLOT")
+        self.assertEqual(float(d3[0]), 0.001)
+        kws = self.keywords(self.blocks)
+        for name in ("DATABASE_GLSTAT", "DATABASE_MATSUM", "DATABASE_RCFORC", "DATABASE_RBDOUT",
+                     "DEFINE_CURVE", "MAT_NULL", "SECTION_SPH"):
+            self.assertIn(name, kws)
+
+    def test_geometry(self):
+        nodes = dr.nodes(self.blocks)
+        pts = [nodes[n] for n, _, _ in dr.sph_elements(self.blocks)]
+        self.assertAlmostEqual(min(p[1] for p in pts), 0.00075, delta=1e-12)   # y
+        self.assertAlmostEqual(max(p[1] for p in pts), 0.01125, delta=1e-12)
+        self.assertAlmostEqual(max(p[2] for p in pts), -0.00075, delta=1e-12)  # top row
+        self.assertAlmostEqual(min(p[2] for p in pts), -0.342, delta=1e-12)
+        ro = float(self.card(self.blocks, "MAT_RIGID")[1])
+        t = float(dr.cards(self.blocks, "SECTION_SHELL")[0][1][0])
+        face = 0.1 / math.cos(math.radians(30.0))
+        self.assertAlmostEqual(ro * face * 0.012 * t, 1.639 * 0.012 / (2 * 0.333), delta=1e-7)
+
+
+class TestSchemes(DeckCase):
+    def test_hgms_counts(self):
+        _, b = self.make("h.k", ["--dim", "2", "--scheme", "hgms", "--dense-size", "M1"])
+        # dense 30 x 60 mm at 0.75 mm; coarse: (180 x 172) minus the 15 x 30 cells of the box
+        self.assertEqual(self.sph_counts(b), {2: 40 * 80, 3: 180 * 172 - 15 * 30})
+
+    def test_initial_uniform(self):
+        _, b = self.make("i.k", ["--dim", "2", "--scheme", "initial", "--dense-dx", "0.0015",
+                                 "--no-gravity"])
+        self.assertEqual(self.sph_counts(b), {2: 240 * 230})
+        self.assertEqual(self.part_ids(b), [1, 2])
+        self.assertNotIn("LOAD_BODY_Y", self.keywords(b))
+        self.assertNotIn("DEFINE_CURVE", self.keywords(b))
+
+    def test_lattice(self):
+        _, b = self.make("l.k", ["--dim", "2", "--scheme", "initial", "--dense-dx", "0.004",
+                                 "--packing", "lattice"])
+        # 90 columns; rows of dx*sqrt(3)/2 in 0.344 m -> 99 rows, every other row one short
+        self.assertEqual(self.sph_counts(b), {2: 50 * 90 + 49 * 89})
+        nodes = dr.nodes(b)
+        rows = {}
+        for n, _, _ in dr.sph_elements(b):
+            x, y, _ = nodes[n]
+            rows.setdefault(round(y, 9), []).append(x)
+        ys = sorted(rows, reverse=True)
+        self.assertAlmostEqual(min(rows[ys[0]]), 0.002, delta=1e-12)
+        self.assertAlmostEqual(min(rows[ys[1]]), 0.004, delta=1e-12)
+        dist = math.hypot(0.002, ys[0] - ys[1])
+        self.assertAlmostEqual(dist, 0.004, delta=0.004 * 0.01)   # neighbours equidistant
+
+    def test_hybrid_bath(self):
+        _, b = self.make("hy.k", ["--dim", "3", "--scheme", "vgms", "--bath", "hybrid",
+                                  "--dense-dx", "0.002", "--coarse-dx", "0.006",
+                                  "--thickness", "0.012"])
+        self.assertEqual(self.part_ids(b), [1, 2, 3, 4, 5])
+        ad = dr.cards(b, "DEFINE_ADAPTIVE_SOLID_TO_SPH_ID")[0]
+        self.assertEqual(ad[1][:7], ["4", "0", "1", "6", "3", "1", "1"])
+        nodes = dr.nodes(b)
+        vol = 0.0
+        for _, pid, ns in dr.elements(b, "ELEMENT_SOLID", 8):
+            p = [nodes[n] for n in ns]
+            e1 = [p[1][i] - p[0][i] for i in range(3)]
+            e3 = [p[3][i] - p[0][i] for i in range(3)]
+            e4 = [p[4][i] - p[0][i] for i in range(3)]
+            v = (e1[0] * (e3[1] * e4[2] - e3[2] * e4[1]) - e1[1] * (e3[0] * e4[2] - e3[2] * e4[0])
+                 + e1[2] * (e3[0] * e4[1] - e3[1] * e4[0]))
+            self.assertGreater(v, 0.0)
+            vol += v
+        sph_mass = sum(m for _, _, m in dr.sph_elements(b))
+        # particles + bricks fill the modelled tank (0.36 x 0.342 x 0.012)
+        self.assertAlmostEqual(sph_mass + RHO * vol, RHO * 0.36 * 0.342 * 0.012, delta=1e-6)
+        self.assertTrue(dr.cards(b, "BOUNDARY_SPC_SET"))
+        planes = dr.cards(b, "BOUNDARY_SPH_SYMMETRY_PLANE")[0]
+        self.assertEqual(len(planes), 3)  # keel plane and the two slice planes
+
+    def test_sound_speed(self):
+        _, b = self.make("c.k", ["--dim", "2", "--scheme", "initial", "--dense-dx", "0.004",
+                                 "--sound-speed", "150"])
+        self.assertEqual(float(self.card(b, "EOS_GRUNEISEN")[1]), 150.0)
+
+
+class TestCommittedDecks(DeckCase):
+    """decks/wedge holds generated decks: they must match what the generator writes now."""
+
+    COMMANDS = {
+        "wedge30_vgms_m2_3d.k": ["--deadrise", "30", "--half-breadth", "0.1", "--dim", "3",
+                                 "--scheme", "vgms", "--dense-size", "M2", "--dense-dx",
+                                 "0.00125", "--coarse-dx", "0.0025"],
+        "wedge30_vgms_m2_2d.k": ["--deadrise", "30", "--half-breadth", "0.1", "--dim", "2",
+                                 "--scheme", "vgms", "--dense-size", "M2"],
+    }
+
+    @staticmethod
+    def body(path):
+        with open(path) as fh:
+            text = fh.read()
+        return text[text.index("*KEYWORD"):]
+
+    def test_regenerate(self):
+        for name, args in self.COMMANDS.items():
+            committed = os.path.join(ROOT, "decks", "wedge", name)
+            if not os.path.exists(committed):
+                self.skipTest("%s is not in the tree" % committed)
+            fresh = os.path.join(self.tmp.name, name)
+            run(args + ["-o", fresh, "-q"])
+            self.assertTrue(self.body(fresh) == self.body(committed),
+                            "%s differs from a fresh run of tools/wedge_deck; regenerate it with "
+                            "the command in decks/wedge/README.md" % name)
+            with open(committed) as fh:
+                head = fh.read(2000)
+            self.assertIn("--dense-size M2", head)
+
+
+class TestRejects(unittest.TestCase):
+    CASES = [
+        (["--dim", "2", "--scheme", "initial", "--dense-size", "M1"], "--dense-size"),
+        (["--dim", "2", "--scheme", "initial", "--coarse-dx", "0.002"], "--coarse-dx"),
+        (["--dim", "2", "--scheme", "vgms", "--thickness", "0.01"], "--thickness"),
+        (["--dim", "3", "--scheme", "vgms", "--dense-dx", "0.003"], "--dense-dx"),
+        (["--dim", "3", "--scheme", "vgms", "--tank", "0.7x0.3"], "--tank"),
+        (["--dim", "3", "--scheme", "vgms", "--tank", "0.7x0.3x-1"], "--tank"),
+        (["--dim", "3", "--scheme", "vgms", "--dense-size", "M4"], "--dense-size"),
+        (["--dim", "4", "--scheme", "vgms"], "--dim"),
+        (["--dim", "3", "--scheme", "tgms"], "--scheme"),
+        (["--dim", "3", "--scheme", "vgms", "--packing", "hex"], "--packing"),
+        (["--dim", "3", "--scheme", "vgms", "--bath", "ale"], "--bath"),
+        (["--dim", "3", "--scheme", "vgms", "--mass", "-1"], "--mass"),
+        (["--dim", "3", "--scheme", "vgms", "--thickness", "0.5"], "--thickness"),
+        (["--dim", "3", "--scheme", "vgms", "--gravity", "--no-gravity"], "--no-gravity"),
+        (["--dim", "3", "--scheme", "vgms", "--sound-speed", "0"], "--sound-speed"),
+    ]
+
+    def test_bad_options(self):
+        cli = load_tool()
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "bad.k")
+            more = [(["--half-breadth", "0.1", "--dim", "3", "--scheme", "vgms"], "--deadrise"),
+                    (["--deadrise", "95", "--half-breadth", "0.1", "--dim", "3", "--scheme",
+                      "vgms"], "--deadrise"),
+                    (["--deadrise", "30", "--half-breadth", "0.5", "--dim", "3", "--scheme",
+                      "vgms"], "--half-breadth"),
+                    (["--deadrise", "30", "--dim", "3", "--scheme", "vgms"], "--half-breadth"),
+                    (BASE + ["--dim", "2", "--scheme", "vgms"], "does not exist")]
+            cases = [(BASE + a, w) for a, w in self.CASES] + more
+            for args, word in cases:
+                target = os.path.join(tmp, "missing", "x.k") if word == "does not exist" else out
+                status, err = run_in_process(cli, args + ["-o", target])
+                self.assertNotEqual(status, 0, args)
+                self.assertIn(word, err, args)
+                self.assertFalse(os.path.exists(out), args)
+            # the executable itself: status 2 and a message naming the tool and the option
+            proc = run(BASE + ["--dim", "2", "--scheme", "initial", "--dense-size", "M1", "-o",
+                               out], expect_ok=False)
+            self.assertEqual(proc.returncode, 2)
+            self.assertIn("wedge_deck: error:", proc.stderr)
+            self.assertIn("--dense-size applies only to --scheme vgms or hgms", proc.stderr)
+            self.assertFalse(os.path.exists(out))
+
+    def test_help_lists_every_option(self):
+        proc = run(["--help"])
+        for opt in ("--deadrise", "--mass", "--length", "--velocity", "--half-breadth", "--tank",
+                    "--dim", "--thickness", "--scheme", "--dense-size", "--dense-dx",
+                    "--coarse-dx", "--packing", "--bath", "--sound-speed", "--end-time",
+                    "--gravity", "--no-gravity", "-o"):
+            self.assertIn(opt, proc.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
