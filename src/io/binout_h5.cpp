@@ -1,0 +1,345 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief BinoutH5Writer: extendible chunked HDF5 datasets, one group per history type.
+#include "io/binout_h5.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <unordered_map>
+
+#include "core/diagnostics.hpp"
+
+namespace pontoon::io {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw Error("binout.h5: " + what + " failed");
+}
+
+void write_string_attribute(hid_t obj, const char* name, const std::string& value) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<std::size_t>(1, value.size()));
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const std::string v = value.empty() ? std::string(1, '\0') : value;
+  herr_t st = attr >= 0 ? H5Awrite(attr, type, v.c_str()) : -1;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  check(st, std::string("attribute ") + name);
+}
+
+}  // namespace
+
+/// One history group: its datasets, the entity columns and the number of complete rows.
+class BinoutH5Writer::Group {
+ public:
+  Group(hid_t file, const std::string& name) {
+    id_ = H5Gcreate2(file, ("/" + name).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw Error("binout.h5: cannot create group /" + name);
+  }
+  ~Group() {
+    for (auto& [n, d] : sets_) H5Dclose(d.id);
+    if (id_ >= 0) H5Gclose(id_);
+  }
+  Group(const Group&) = delete;
+  Group& operator=(const Group&) = delete;
+
+  /// A scalar quantity at the current row.
+  void scalar(const std::string& name, const char* units, double v) {
+    auto& d = dataset(name, units, 0, H5T_NATIVE_DOUBLE);
+    write_row(d, &v, H5T_NATIVE_DOUBLE);
+  }
+
+  /// The entity columns; fixed by the first sample that has entities. Returns false when none yet.
+  bool columns(const std::vector<Id>& ids) {
+    if (!ids_.empty() || ids.empty()) return !ids_.empty();
+    ids_ = ids;
+    for (std::size_t i = 0; i < ids_.size(); ++i) col_.emplace(ids_[i], i);
+    hsize_t dims[1] = {ids_.size()};
+    hid_t space = H5Screate_simple(1, dims, nullptr);
+    hid_t ds = H5Dcreate2(id_, "ids", H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    std::vector<std::int64_t> v(ids_.begin(), ids_.end());
+    herr_t st = ds >= 0 ? H5Dwrite(ds, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : -1;
+    if (ds >= 0) {
+      write_string_attribute(ds, "units", "id");
+      H5Dclose(ds);
+    }
+    H5Sclose(space);
+    check(st, "ids");
+    return true;
+  }
+
+  /// Column of entity `id`, or -1 when it was not among the first sample's entities.
+  long column(Id id) const {
+    auto it = col_.find(id);
+    return it == col_.end() ? -1 : static_cast<long>(it->second);
+  }
+  std::size_t width() const { return ids_.size(); }
+
+  /// A per-entity quantity at the current row: `row` has width() values.
+  void row(const std::string& name, const char* units, const std::vector<double>& row) {
+    auto& d = dataset(name, units, ids_.size(), H5T_NATIVE_DOUBLE);
+    write_row(d, row.data(), H5T_NATIVE_DOUBLE);
+  }
+
+  /// Ends the row: cycle and time are written last, so `time` counts complete rows only.
+  void commit(double time, std::int64_t cycle) {
+    auto& c = dataset("cycle", "1", 0, H5T_NATIVE_INT64);
+    write_row(c, &cycle, H5T_NATIVE_INT64);
+    auto& t = dataset("time", "time", 0, H5T_NATIVE_DOUBLE);
+    write_row(t, &time, H5T_NATIVE_DOUBLE);
+    ++rows_;
+  }
+
+ private:
+  struct Set {
+    hid_t id = -1;
+    std::size_t width = 0;  ///< 0: 1-D series
+  };
+
+  Set& dataset(const std::string& name, const char* units, std::size_t width, hid_t type) {
+    auto it = sets_.find(name);
+    if (it != sets_.end()) return it->second;
+    const int rank = width ? 2 : 1;
+    hsize_t dims[2] = {0, width}, maxdims[2] = {H5S_UNLIMITED, width};
+    // About 64 KiB per chunk; a full row at least.
+    const hsize_t rows_per_chunk = std::max<hsize_t>(1, 8192 / std::max<std::size_t>(1, width));
+    hsize_t chunk[2] = {rows_per_chunk, std::max<std::size_t>(1, width)};
+    hid_t space = H5Screate_simple(rank, dims, maxdims);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, rank, chunk);
+    if (type == H5T_NATIVE_DOUBLE) {
+      H5Pset_fill_value(dcpl, H5T_NATIVE_DOUBLE, &kNaN);  // rows before a late entity: NaN
+    }
+    hid_t ds = H5Dcreate2(id_, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    if (ds < 0) throw Error("binout.h5: cannot create dataset " + name);
+    write_string_attribute(ds, "units", units);
+    return sets_.emplace(name, Set{ds, width}).first->second;
+  }
+
+  void write_row(Set& d, const void* data, hid_t type) {
+    hsize_t ext[2] = {rows_ + 1, d.width};
+    check(H5Dset_extent(d.id, ext), "extend");
+    hid_t fspace = H5Dget_space(d.id);
+    hsize_t start[2] = {rows_, 0}, count[2] = {1, d.width};
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    hsize_t mdims[1] = {d.width ? d.width : 1};
+    hid_t mspace = H5Screate_simple(1, mdims, nullptr);
+    herr_t st = H5Dwrite(d.id, type, mspace, fspace, H5P_DEFAULT, data);
+    H5Sclose(mspace);
+    H5Sclose(fspace);
+    check(st, "write");
+  }
+
+  hid_t id_ = -1;
+  std::map<std::string, Set> sets_;
+  std::vector<Id> ids_;
+  std::unordered_map<Id, std::size_t> col_;
+  hsize_t rows_ = 0;
+};
+
+namespace {
+
+using G = BinoutH5Writer::Group;
+
+/// Writes one 2-D dataset per quantity for a list of entities, matched to the columns by ID.
+template <class E>
+struct Quantity {
+  const char* name;
+  const char* units;
+  std::function<double(const E&)> get;
+};
+
+template <class E, class IdOf>
+void entities(G& g, const std::vector<E>& items, IdOf id_of, const std::vector<Quantity<E>>& qs) {
+  std::vector<Id> ids;
+  ids.reserve(items.size());
+  for (const auto& e : items) ids.push_back(id_of(e));
+  if (!g.columns(ids)) return;
+  std::vector<long> cols(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) cols[i] = g.column(ids[i]);
+  std::vector<double> row(g.width());
+  for (const auto& q : qs) {
+    std::fill(row.begin(), row.end(), kNaN);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (cols[i] >= 0) row[static_cast<std::size_t>(cols[i])] = q.get(items[i]);
+    }
+    g.row(q.name, q.units, row);
+  }
+}
+
+template <class E>
+void vec3(std::vector<Quantity<E>>& qs, const char* prefix_x, const char* prefix_y, const char* prefix_z,
+          const char* units, Vec3 E::*member) {
+  qs.push_back({prefix_x, units, [member](const E& e) { return (e.*member).x(); }});
+  qs.push_back({prefix_y, units, [member](const E& e) { return (e.*member).y(); }});
+  qs.push_back({prefix_z, units, [member](const E& e) { return (e.*member).z(); }});
+}
+
+void write_glstat(G& g, const state::HistorySample& s) {
+  const auto& gl = s.global;
+  g.scalar("time_step", "time", gl.dt);
+  g.scalar("kinetic_energy", "energy", gl.kinetic);
+  g.scalar("internal_energy", "energy", gl.internal);
+  g.scalar("hourglass_energy", "energy", gl.hourglass);
+  g.scalar("system_damping_energy", "energy", gl.damping);
+  g.scalar("sliding_interface_energy", "energy", gl.sliding);
+  g.scalar("external_work", "energy", gl.external_work);
+  g.scalar("eroded_kinetic_energy", "energy", gl.eroded_kinetic);
+  g.scalar("eroded_internal_energy", "energy", gl.eroded_internal);
+  g.scalar("eroded_hourglass_energy", "energy", gl.eroded_hourglass);
+  g.scalar("total_energy", "energy", gl.total);
+  g.scalar("energy_ratio", "1", gl.energy_ratio);
+  const Vec3 v = gl.mass > 0 ? Vec3(gl.momentum / gl.mass) : Vec3::Zero();
+  g.scalar("global_x_velocity", "length/time", v.x());
+  g.scalar("global_y_velocity", "length/time", v.y());
+  g.scalar("global_z_velocity", "length/time", v.z());
+  g.scalar("x_momentum", "mass*length/time", gl.momentum.x());
+  g.scalar("y_momentum", "mass*length/time", gl.momentum.y());
+  g.scalar("z_momentum", "mass*length/time", gl.momentum.z());
+  g.scalar("mass", "mass", gl.mass);
+  g.scalar("ts_element", "id", static_cast<double>(gl.dt_element));
+}
+
+void write_matsum(G& g, const state::HistorySample& s) {
+  using P = state::PartSummary;
+  std::vector<Quantity<P>> qs = {
+      {"internal_energy", "energy", [](const P& p) { return p.internal; }},
+      {"kinetic_energy", "energy", [](const P& p) { return p.kinetic; }},
+      {"hourglass_energy", "energy", [](const P& p) { return p.hourglass; }},
+      {"eroded_internal_energy", "energy", [](const P& p) { return p.eroded_internal; }},
+      {"eroded_kinetic_energy", "energy", [](const P& p) { return p.eroded_kinetic; }},
+      {"mass", "mass", [](const P& p) { return p.mass; }},
+  };
+  vec3<P>(qs, "x_momentum", "y_momentum", "z_momentum", "mass*length/time", &P::momentum);
+  vec3<P>(qs, "x_rbvelocity", "y_rbvelocity", "z_rbvelocity", "length/time", &P::rigid_velocity);
+  entities(g, s.parts, [](const P& p) { return p.part; }, qs);
+}
+
+void write_rbdout(G& g, const state::HistorySample& s) {
+  using R = state::RigidBodySummary;
+  std::vector<Quantity<R>> qs;
+  vec3<R>(qs, "global_x", "global_y", "global_z", "length", &R::x);
+  vec3<R>(qs, "global_dx", "global_dy", "global_dz", "length", &R::displacement);
+  vec3<R>(qs, "global_vx", "global_vy", "global_vz", "length/time", &R::v);
+  vec3<R>(qs, "global_ax", "global_ay", "global_az", "length/time^2", &R::a);
+  vec3<R>(qs, "global_rvx", "global_rvy", "global_rvz", "1/time", &R::omega);
+  vec3<R>(qs, "global_rax", "global_ray", "global_raz", "1/time^2", &R::alpha);
+  vec3<R>(qs, "x_force", "y_force", "z_force", "force", &R::force);
+  vec3<R>(qs, "x_moment", "y_moment", "z_moment", "force*length", &R::moment);
+  entities(g, s.rigid_bodies, [](const R& r) { return r.part; }, qs);
+}
+
+void write_nodout(G& g, const state::HistorySample& s) {
+  using N = state::NodeSummary;
+  std::vector<Quantity<N>> qs;
+  vec3<N>(qs, "x_displacement", "y_displacement", "z_displacement", "length", &N::displacement);
+  vec3<N>(qs, "x_velocity", "y_velocity", "z_velocity", "length/time", &N::v);
+  vec3<N>(qs, "x_acceleration", "y_acceleration", "z_acceleration", "length/time^2", &N::a);
+  vec3<N>(qs, "x_coordinate", "y_coordinate", "z_coordinate", "length", &N::x);
+  entities(g, s.nodes, [](const N& n) { return n.node; }, qs);
+}
+
+void write_rcforc(G& g, const state::HistorySample& s) {
+  using C = state::ContactSummary;
+  std::vector<Quantity<C>> qs;
+  vec3<C>(qs, "slave_x_force", "slave_y_force", "slave_z_force", "force", &C::slave_force);
+  vec3<C>(qs, "master_x_force", "master_y_force", "master_z_force", "force", &C::master_force);
+  qs.push_back({"slave_mass", "mass", [](const C& c) { return c.slave_mass; }});
+  qs.push_back({"master_mass", "mass", [](const C& c) { return c.master_mass; }});
+  entities(g, s.contacts, [](const C& c) { return c.contact; }, qs);
+}
+
+void write_sphout(G& g, const state::HistorySample& s) {
+  using S = state::SphSummary;
+  std::vector<Quantity<S>> qs = {
+      {"density", "mass/length^3", [](const S& p) { return p.density; }},
+      {"pressure", "force/length^2", [](const S& p) { return p.pressure; }},
+      {"smoothing_length", "length", [](const S& p) { return p.smoothing_length; }},
+      {"internal_energy", "energy/length^3", [](const S& p) { return p.internal_energy; }},
+      {"num_neighbors", "1", [](const S& p) { return static_cast<double>(p.neighbours); }},
+  };
+  static const char* sig[6] = {"sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_yz", "sig_zx"};
+  for (int k = 0; k < 6; ++k) qs.push_back({sig[k], "force/length^2", [k](const S& p) { return p.stress[k]; }});
+  vec3<S>(qs, "x_velocity", "y_velocity", "z_velocity", "length/time", &S::v);
+  entities(g, s.sph, [](const S& p) { return p.particle; }, qs);
+}
+
+void write_elout(G& g, const state::HistorySample& s) {
+  using E = state::SolidElementSummary;
+  std::vector<Quantity<E>> qs;
+  static const char* sig[6] = {"sig_xx", "sig_yy", "sig_zz", "sig_xy", "sig_yz", "sig_zx"};
+  for (int k = 0; k < 6; ++k) qs.push_back({sig[k], "force/length^2", [k](const E& e) { return e.stress[k]; }});
+  qs.push_back({"effective_plastic_strain", "1", [](const E& e) { return e.effective_plastic_strain; }});
+  qs.push_back({"pressure", "force/length^2", [](const E& e) { return e.pressure; }});
+  entities(g, s.solids, [](const E& e) { return e.element; }, qs);
+}
+
+}  // namespace
+
+BinoutH5Writer::BinoutH5Writer(const model::Model& m, const std::filesystem::path& path,
+                               const std::string& title)
+    : lookup_(m) {
+  bool any = false;
+  for (HistoryFile f : kHistoryFiles) any = any || history_requested(m.output, f);
+  if (!any) return;  // no history requested: no file
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported through exceptions
+  hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw Error("cannot create " + path.string());
+  file_ = file;
+  write_string_attribute(file, "title", title);
+  write_string_attribute(file, "version", version_string());
+  write_string_attribute(file, "date", lsdyna_date());
+  for (HistoryFile f : kHistoryFiles) {
+    if (history_requested(m.output, f)) {
+      groups_[static_cast<std::size_t>(f)] = std::make_unique<Group>(file, std::string(history_file_name(f)));
+    }
+  }
+  H5Fflush(file, H5F_SCOPE_GLOBAL);
+}
+
+BinoutH5Writer::~BinoutH5Writer() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void BinoutH5Writer::write(const state::HistorySample& s) {
+  if (file_ < 0) return;
+  for (HistoryFile f : kHistoryFiles) {
+    auto& g = groups_[static_cast<std::size_t>(f)];
+    if (!g || !history_due(s, f)) continue;
+    switch (f) {
+      case HistoryFile::Glstat: write_glstat(*g, s); break;
+      case HistoryFile::Matsum: write_matsum(*g, s); break;
+      case HistoryFile::Rbdout: write_rbdout(*g, s); break;
+      case HistoryFile::Nodout: write_nodout(*g, s); break;
+      case HistoryFile::Rcforc: write_rcforc(*g, s); break;
+      case HistoryFile::Sphout: write_sphout(*g, s); break;
+      case HistoryFile::Elout: write_elout(*g, s); break;
+    }
+    g->commit(s.time, s.cycle);
+  }
+  check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush");
+}
+
+void BinoutH5Writer::close() {
+  for (auto& g : groups_) g.reset();
+  if (file_ >= 0) {
+    H5Fclose(static_cast<hid_t>(file_));
+    file_ = -1;
+  }
+}
+
+}  // namespace pontoon::io

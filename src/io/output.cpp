@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief OutputWriter: fans frames and history samples out to the individual writers.
+#include "io/output.hpp"
+
+#include "core/diagnostics.hpp"
+
+namespace pontoon::io {
+
+OutputWriter::OutputWriter(const model::Model& m, const std::filesystem::path& out_dir,
+                           const std::string& title)
+    : dir_(out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw Error("cannot create output directory " + dir_.string() + ": " + ec.message());
+  const std::string t = title.empty() ? m.title : title;
+  d3hsp_ = std::make_unique<D3hsp>(dir_ / "d3hsp", t);
+  d3hsp_->model_summary(m);
+  vtk_ = std::make_unique<VtkSeriesWriter>(dir_);
+  ascii_ = std::make_unique<AsciiHistoryWriter>(m, dir_, t);
+  h5_ = std::make_unique<BinoutH5Writer>(m, dir_ / "binout.h5", t);
+}
+
+OutputWriter::~OutputWriter() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void OutputWriter::write_frame(const state::Frame& frame) {
+  if (closed_) return;
+  vtk_->write(frame);
+}
+
+void OutputWriter::write_history(const state::HistorySample& sample) {
+  if (closed_) return;
+  ascii_->write(sample);
+  h5_->write(sample);
+}
+
+void OutputWriter::close() {
+  if (closed_) return;
+  closed_ = true;
+  ascii_->close();
+  h5_->close();
+  // d3hsp stays open (every line is already flushed) so that the termination line and the
+  // timing breakdown can still follow; the destructor closes it.
+}
+
+std::unique_ptr<engine::OutputSink> make_output_sink(const model::Model& m, const std::string& out_dir,
+                                                     const std::string& title) {
+  return std::make_unique<OutputWriter>(m, out_dir, title);
+}
+
+D3hsp* d3hsp_of(engine::OutputSink& sink) {
+  auto* w = dynamic_cast<OutputWriter*>(&sink);
+  return w ? &w->d3hsp() : nullptr;
+}
+
+}  // namespace pontoon::io
