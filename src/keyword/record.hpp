@@ -55,10 +55,16 @@ struct Record {
   Format format = Format::Fixed;
   std::vector<Card> cards;
   std::vector<Value> values;
-  std::vector<std::string> raw_lines;     ///< data lines, kept only for unknown keywords
+  std::vector<std::string> raw_lines;     ///< data lines, kept only for unknown keywords and directives
+  /// A block the reader handles itself (*KEYWORD, *TITLE, *INCLUDE*, *PARAMETER*, *COMMENT,
+  /// *END). Kept for `dump`; its values are parsed with its schema when one exists (without
+  /// diagnostics), its raw_lines are always kept, and the writer does not write it back.
+  bool directive = false;
 
   const std::string& keyword() const;     ///< canonical name (schema name, or written_as if unknown)
   bool has_option(std::string_view opt) const;
+  /// Number of values of card `k` (one per schema field, <unused> gaps included as blanks).
+  std::size_t value_count(std::size_t k) const { return cards[k].schema ? cards[k].schema->fields.size() : 0; }
 };
 
 /// Typed access to one card of a record: `CardView c = deck.card(rec, k); c.real("RO")`.

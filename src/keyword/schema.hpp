@@ -93,6 +93,8 @@ class SchemaRegistry {
   /// Resolve a keyword name as written (upper case, no format suffix): finds the longest known
   /// prefix (name or alias) whose remainder is a sequence of known options of that keyword.
   /// Returns null if nothing matches; `options` receives the option names in order written.
+  /// Options may contain '_' themselves. For a keyword with an ID option and no TITLE option a
+  /// written `_TITLE` selects the ID card and is reported as "ID" (LS-DYNA convention).
   const KeywordSchema* resolve(const std::string& written, std::vector<std::string>& options) const;
   const KeywordSchema* find(const std::string& canonical_or_alias) const;
   const std::vector<std::unique_ptr<KeywordSchema>>& all() const { return keywords_; }
