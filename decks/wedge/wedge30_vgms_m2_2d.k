@@ -39,6 +39,14 @@ $           forces on the wedge);
 $           penetration = downward displacement of the wedge (rbdout);
 $           analytic curves:
 $           tools/water_entry --deadrise 30 --dim 2
+$ pontoon-wedge: {"bath":"sph","coarse_dx":0.002,"deadrise":30.0,"dense_dx":0.00
+$ pontoon-wedge: 075,"dense_size":"M2","density":1000.0,"dim":2,"end_time":0.05,
+$ pontoon-wedge: "force_scale":2.0,"format":1,"gravity":9.81,"half_breadth":0.1,
+$ pontoon-wedge: "length":0.333,"mass":1.639,"model_mass":2.46096096096,"packing
+$ pontoon-wedge: ":"square","particles":44160,"particles_by_part":{"2":15360,"3"
+$ pontoon-wedge: :28800},"scheme":"vgms","sound_speed":1647.0,"tank":[0.72,0.337
+$ pontoon-wedge: ,0.345],"thickness":null,"velocity":1.281,"vertical_axis":"y","
+$ pontoon-wedge: wedge_contacts":[1,2],"wedge_part":1}
 $
 *KEYWORD
 *TITLE

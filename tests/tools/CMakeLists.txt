@@ -1,5 +1,7 @@
 # Tests of the Python tools in tools/ (label: tools).  They need only Debian's python3
-# (standard library), not the C++ build.
+# (standard library), not the C++ build; compare_wedge, render_particles and wedge_study
+# also use python3-matplotlib, python3-numpy and python3-vtk9 (render_particles skips
+# without vtk).
 find_program(PONTOON_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT PONTOON_PYTHON3)
   find_program(PONTOON_PYTHON3 NAMES python3)
@@ -9,7 +11,8 @@ if(NOT PONTOON_PYTHON3)
   return()
 endif()
 
-foreach(tool IN ITEMS water_entry wedge_deck gen_big_deck)
+foreach(tool IN ITEMS water_entry wedge_deck gen_big_deck
+                     compare_wedge render_particles wedge_study)
   add_test(NAME tools.${tool}
            COMMAND ${PONTOON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_${tool}.py)
   set_tests_properties(tools.${tool} PROPERTIES

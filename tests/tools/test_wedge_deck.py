@@ -12,8 +12,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 TOOL = os.path.join(ROOT, "tools", "wedge_deck")
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "tools"))
 
 import deck_reader as dr  # noqa: E402
+from pontoon_tools import wedge  # noqa: E402
 
 
 def load_tool():
@@ -307,6 +309,10 @@ class TestCommittedDecks(DeckCase):
             with open(committed) as fh:
                 head = fh.read(2000)
             self.assertIn("--dense-size M2", head)
+            # the machine-readable parameter lines of the header match too
+            params = wedge.read_deck_parameters(committed)
+            self.assertIsNotNone(params, "%s has no pontoon-wedge lines; regenerate it" % name)
+            self.assertEqual(params, wedge.read_deck_parameters(fresh))
 
 
 class TestRejects(unittest.TestCase):

@@ -13,6 +13,8 @@ import xml.etree.ElementTree as ET
 SUPPORT = {"simulated", "parsed", "ignored"}
 TYPES = {"int", "real", "string"}
 WIDTHS = {8, 10, 16, 20, 70, 80}
+# A field after a one-column marker (the "&" of the second contact MPP card) is 9 wide.
+MARKED_WIDTHS = {9}
 LINE = 80
 
 ATTRS = {
@@ -157,6 +159,13 @@ class Pred:
                     self.errors.append("OPTION(%s) names no declared option" % n[1])
                 self.take(")")
                 return
+            if v in ("NEXT_LINE_STARTS_WITH", "NEXT_LINE_LENGTH"):
+                # look at the data line the card would be read from (keywords/README.md)
+                self.take("(")
+                if v == "NEXT_LINE_STARTS_WITH":
+                    self.take()
+                self.take(")")
+                return
             if low == "abs":
                 self.take("(")
                 self.or_expr()
@@ -206,7 +215,7 @@ def check_card(card, where, err, fields_before, options, in_option):
             err("%s: type %r is not one of %s" % (fw, typ, " ".join(sorted(TYPES))))
             typ = "string"
         w = ch.get("width", "")
-        if not w.isdigit() or int(w) not in WIDTHS:
+        if not w.isdigit() or int(w) not in WIDTHS | MARKED_WIDTHS:
             err("%s: width %r is not one of %s" % (fw, w, " ".join(map(str, sorted(WIDTHS)))))
         else:
             total += int(w)

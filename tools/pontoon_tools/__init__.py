@@ -1,6 +1,9 @@
 """Shared code of Pontoon's command-line tools (tools/water_entry, tools/wedge_deck, ...).
 
-Only the Python standard library is used, so the tools run on a plain Debian python3.
+The deck and theory tools use the Python standard library only; the post-processing tools
+(compare_wedge, render_particles, wedge_study) also use Debian's python3-matplotlib, and
+render_particles python3-numpy and python3-vtk9.
 """
 
-__all__ = ["bigdeck", "kfile", "water_entry", "wedge"]
+__all__ = ["bigdeck", "kfile", "lsdyna_ascii", "particles", "water_entry", "wedge",
+           "wedge_compare", "wedge_study"]

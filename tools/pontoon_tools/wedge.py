@@ -74,6 +74,37 @@ MAX_PARTICLES = 50_000_000
 EPS = 1.0e-9
 
 
+PARAMS_TAG = "$ pontoon-wedge: "
+PARAMS_FORMAT = 1
+
+
+def params_comment_lines(params, width=80):
+    """Comment lines `$ pontoon-wedge: <text>` whose texts, concatenated, are one compact JSON
+    object (split so that no line is wider than `width`; the JSON holds no blanks)."""
+    import json
+    text = json.dumps(params, separators=(",", ":"), sort_keys=True, allow_nan=False)
+    if " " in text:
+        raise ValueError("deck parameters must not contain blanks")
+    room = width - len(PARAMS_TAG)
+    return [PARAMS_TAG + text[i:i + room] for i in range(0, len(text), room)]
+
+
+def read_deck_parameters(path):
+    """The dict written by params_comment_lines into the header of deck `path`, or None when
+    the deck has no such lines.  Only the header (up to the first keyword) is read."""
+    import json
+    chunks = []
+    with open(path, errors="replace") as fh:
+        for line in fh:
+            if line.startswith("*"):
+                break
+            if line.startswith(PARAMS_TAG):
+                chunks.append(line[len(PARAMS_TAG):].rstrip("\r\n"))
+    if not chunks:
+        return None
+    return json.loads("".join(chunks))
+
+
 class DeckError(ValueError):
     """Invalid combination of options (reported to the user, exit status 2)."""
 
@@ -660,7 +691,30 @@ class DeckWriter:
 
         for warn in m.warnings:
             lines.append("warning:  " + warn)
-        return "".join(c + "\n" for ln in lines for c in kfile.comment_lines(ln)) + "$\n"
+        text = "".join(c + "\n" for ln in lines for c in kfile.comment_lines(ln))
+        params = "".join(ln + "\n" for ln in params_comment_lines(self.parameters(counts)))
+        return text + params + "$\n"
+
+    def parameters(self, counts):
+        """The deck's parameters as a JSON-ready dict (read back by read_deck_parameters)."""
+        m = self.m
+        contacts = list(range(1, len(sorted(counts)) + 1))
+        return {
+            "format": PARAMS_FORMAT,
+            "deadrise": m.deadrise, "mass": m.mass, "length": m.length, "velocity": m.velocity,
+            "half_breadth": m.half_breadth, "dim": m.dim, "thickness": m.thickness,
+            "scheme": m.scheme, "dense_size": m.dense_size, "dense_dx": m.dense_dx,
+            "coarse_dx": m.coarse_dx, "packing": m.packing, "bath": m.bath,
+            "sound_speed": m.water["C"], "density": m.water["rho"],
+            "gravity": GRAVITY if m.gravity else 0.0, "end_time": m.end_time,
+            "tank": list(m.tank), "particles": sum(counts.values()),
+            "particles_by_part": {str(k): v for k, v in sorted(counts.items())},
+            "wedge_part": PID_WEDGE, "wedge_contacts": contacts,
+            "vertical_axis": "z" if m.dim == 3 else "y",
+            "model_mass": float("%.12g" % m.model_mass()),
+            "force_scale": float("%.12g" % ((2.0 * m.length / m.thickness) if m.dim == 3
+                                            else 2.0)),
+        }
 
     # ----------------------------------------------------------------------------------
     def _controls(self, d, sph_pids):
