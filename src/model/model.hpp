@@ -21,20 +21,36 @@
 namespace pontoon::model {
 
 /// Sparse LS-DYNA ID -> dense index, one per ID space.
+///
+/// IDs inserted as a consecutive run (the usual case: nodes and elements numbered 1, 2, 3, ...)
+/// are kept in a plain vector; any other ID goes to a hash map. Both are searched by find().
 class IdMap {
  public:
   /// Returns false if the ID already exists.
-  bool insert(Id id, Index dense) { return map_.emplace(id, dense).second; }
+  bool insert(Id id, Index dense) {
+    if (in_run(id)) return false;
+    if (map_.empty() && (run_.empty() || id == run_base_ + static_cast<Id>(run_.size()))) {
+      if (run_.empty()) run_base_ = id;
+      run_.push_back(dense);
+      return true;
+    }
+    return map_.emplace(id, dense).second;
+  }
   Index find(Id id) const {
+    if (in_run(id)) return run_[static_cast<std::size_t>(id - run_base_)];
+    if (map_.empty()) return kInvalidIndex;
     auto it = map_.find(id);
     return it == map_.end() ? kInvalidIndex : it->second;
   }
-  bool contains(Id id) const { return map_.count(id) != 0; }
-  std::size_t size() const { return map_.size(); }
-  void reserve(std::size_t n) { map_.reserve(n); }
+  bool contains(Id id) const { return in_run(id) || map_.count(id) != 0; }
+  std::size_t size() const { return run_.size() + map_.size(); }
+  void reserve(std::size_t n) { run_.reserve(n); }
 
  private:
+  bool in_run(Id id) const { return !run_.empty() && id >= run_base_ && id - run_base_ < static_cast<Id>(run_.size()); }
   std::unordered_map<Id, Index> map_;
+  Id run_base_ = 0;
+  std::vector<Index> run_;  ///< dense index of IDs run_base_, run_base_ + 1, ...
 };
 
 struct Nodes {
@@ -69,6 +85,7 @@ struct SphParticles {
   std::vector<Index> node;     ///< dense node index
   std::vector<Index> part;
   std::vector<Real> mass;      ///< MASS as given: > 0 mass, < 0 volume (the builder keeps the sign)
+  IdMap index;                 ///< particle (node) ID -> dense particle index
   std::size_t size() const { return id.size(); }
 };
 
@@ -92,8 +109,12 @@ struct ShellSection {
 struct SphSection {
   Real cslh = 1.2, hmin = 0.2, hmax = 2.0, sphini = 0, death = 1e20, start = 0;
   int sphkern = 0;
+  bool ellipse = false;                   ///< _ELLIPSE: per-axis values below are given
+  std::array<Real, 3> cslh_xyz = {0, 0, 0};  ///< HXCSLH HYCSLH HZCSLH
+  std::array<Real, 3> ini_xyz = {0, 0, 0};   ///< HXINI HYINI HZINI
 };
 struct Section {
+  /// ID; a section synthesised for a *PART_COMPOSITE part has id = -PID and is not in section_index.
   Id id = 0;
   std::string title;
   std::variant<SolidSection, ShellSection, SphSection> data;
@@ -150,6 +171,10 @@ struct Part {
   bool composite = false;           ///< from *PART_COMPOSITE
   std::vector<Ply> plies;           ///< *PART_COMPOSITE layers, bottom to top
   SourceLoc loc;
+  int grav = 0;                     ///< GRAV
+  Id tmid = 0;                      ///< TMID (thermal material ID; not simulated)
+  /// Element kind using the part (set by the builder): 0 none, 1 solid, 2 shell, 3 SPH.
+  int element_kind = 0;
 };
 
 /// *DEFINE_CURVE with SFA/SFO/OFFA/OFFO already applied to `a` and `o`.
@@ -162,12 +187,15 @@ struct Curve {
   Real eval(Real x) const;
 };
 
-struct NodeSet { Id id = 0; std::vector<Index> nodes; };
-struct PartSet { Id id = 0; std::vector<Index> parts; };
-struct SegmentSet { Id id = 0; std::vector<std::array<Index, 4>> segments; };
-struct ShellSet { Id id = 0; std::vector<Index> shells; };
+struct NodeSet { Id id = 0; std::vector<Index> nodes; std::string title; };
+struct PartSet { Id id = 0; std::vector<Index> parts; std::string title; };
+struct SegmentSet { Id id = 0; std::vector<std::array<Index, 4>> segments; std::string title; };
+struct ShellSet { Id id = 0; std::vector<Index> shells; std::string title; };
+struct SolidSet { Id id = 0; std::vector<Index> solids; std::string title; };  ///< *SET_SOLID
 struct Box { Id id = 0; Vec3 min = Vec3::Zero(), max = Vec3::Zero(); };
 struct Vector { Id id = 0; Vec3 tail = Vec3::Zero(), head = Vec3::Zero(); };
+/// *BOUNDARY_SPC_NODE/_SET as written (the expanded per-node list is Model::spcs).
+struct SpcDefinition { Id id = 0; bool is_set = false; Index target = kInvalidIndex; Id cid = 0; std::uint8_t dof = 0; SourceLoc loc; };
 
 /// *BOUNDARY_SPC_NODE/_SET: `dof` bits 0..5 = DOFX DOFY DOFZ DOFRX DOFRY DOFRZ.
 struct Spc { Index node = kInvalidIndex; std::uint8_t dof = 0; };
@@ -190,14 +218,27 @@ struct PrescribedMotion {
 struct SphSymmetryPlane { Vec3 tail = Vec3::Zero(), head = Vec3::Zero(); };
 
 /// *LOAD_BODY_X/Y/Z: acceleration a(t) = -SF * curve(t) along `axis` (LS-DYNA sign convention).
-struct BodyLoad { int axis = 2; Index curve = kInvalidIndex; Real sf = 1; Index part_set = kInvalidIndex; };
+struct BodyLoad {
+  int axis = 2; Index curve = kInvalidIndex; Real sf = 1; Index part_set = kInvalidIndex;
+  Index curve_dr = kInvalidIndex;    ///< LCIDDR (dynamic relaxation; not simulated)
+  Vec3 center = Vec3::Zero();        ///< XC YC ZC
+  Id cid = 0;                        ///< CID
+};
 
 struct InitialVelocity {
   Index node_set = kInvalidIndex;  ///< -1: all nodes
   Index exclude_set = kInvalidIndex;
   Vec3 v = Vec3::Zero(), vr = Vec3::Zero();
+  Vec3 v_exempt = Vec3::Zero(), vr_exempt = Vec3::Zero();  ///< card 3 (NSIDEX > 0)
+  Index box = kInvalidIndex;       ///< BOXID
+  int irigid = 0;
+  Id icid = 0;
 };
 struct InitialVelocityGeneration {
+  int styp = 1;                    ///< STYP: 1 part set, 2 part, 3 node set
+  bool is_node_set = false;        ///< STYP = 3: `target` is a node set
+  int ivatn = 0, phase = 0, irigid = 0;
+  Id icid = 0;
   bool is_part_set = false;
   Index target = kInvalidIndex;    ///< part (or part set); -1 with id 0 = all
   Real omega = 0;
@@ -223,10 +264,25 @@ struct Contact {
   Real sofscl = 0.1;
   int depth = 2;
   SourceLoc loc;
+  std::string title;   ///< _ID heading
+  Index sboxid = kInvalidIndex, mboxid = kInvalidIndex;  ///< SABOXID/SBBOXID (box index)
+  int spr = 0, mpr = 0;                                  ///< SAPR/SBPR
+  Index lcidab = kInvalidIndex; Real maxpar = 1.025; int sbopt = 2;
 };
 
-struct NodalRigidBody { Id pid = 0; Index node_set = kInvalidIndex; };
-struct ExtraNodes { Index part = kInvalidIndex; std::vector<Index> nodes; };
+/// *ELEMENT_SHELL_COMPOSITE / *ELEMENT_SHELL_OFFSET_COMPOSITE: a shell with its own layup
+/// (the element's plies replace the part's section through the thickness).
+struct ShellLayup {
+  Index shell = kInvalidIndex;   ///< dense shell element index
+  Real offset = 0;               ///< OFFSET (reference-surface offset; _OFFSET_ only)
+  std::vector<Ply> plies;        ///< bottom to top; Ply::thermal_material unused
+};
+
+struct NodalRigidBody {
+  Id pid = 0; Index node_set = kInvalidIndex;
+  Id cid = 0; Index pnode = kInvalidIndex; int iprt = 0, drflag = 0, rrflag = 0;
+};
+struct ExtraNodes { Index part = kInvalidIndex; std::vector<Index> nodes; int iflag = 0; };
 struct RigidMerge { Index master = kInvalidIndex, slave = kInvalidIndex; };
 
 /// *DEFINE_ADAPTIVE_SOLID_TO_SPH.
@@ -242,28 +298,45 @@ struct AdaptiveSolidToSph {
 
 /// *DEFINE_SPH_TO_SPH_COUPLING.
 struct SphToSphCoupling {
+  Index iboxa = kInvalidIndex, iboxb = kInvalidIndex;  ///< IBOXA/IBOXB (box index)
   Index ssid = kInvalidIndex, msid = kInvalidIndex;
   int sstyp = 0, mstyp = 0;
   Real pfact = 1, srad = 1, dfact = 0;
   int isoft = 0;
 };
 
-struct Termination { Real endtim = 0; Index endcyc = 0; Real dtmin = 0; Real endeng = 0; Real endmas = 1e8; };
+struct Termination { Real endtim = 0; Index endcyc = 0; Real dtmin = 0; Real endeng = 0; Real endmas = 1e8; int nosol = 0; bool given = false; };
 struct TimeStep { Real dtinit = 0; Real tssfac = 0.9; int isdo = 0; Real tslimt = 0; Real dt2ms = 0; Index lctm = kInvalidIndex; int erode = 0; int ms1st = 0; };
 struct ShellControl { Real wrpang = 20; int esort = 0; int irnxx = -1; int istupd = 0; int theory = 2; int bwc = 2; int miter = 1; int proj = 0; int lamsht = 0; };
 struct SphControl {
   int ncbs = 1; Index boxid = kInvalidIndex; Real dt = 1e20; int idim = 3; int nmneigh = 150;
   int form = 0; Real start = 0; Real maxv = 1e15; int cont = 0; int deriv = 0; int ini = 0;
   int ishow = 0; int ierod = 0; int icont = 0; int iavis = 0; int isymp = 100;
+  int ithk = 0; int istab = 0; Real ql = 0.01; int sphsort = 0; int ishift = 0;  ///< card 3
+  /// Pontoon extension (card 3, columns 31-40, unused by LS-DYNA): IHYDRO = 1 initialises the
+  /// density of every SPH particle from the hydrostatic pressure under the t = 0 body load.
+  int ihydro = 0;
 };
-struct BulkViscosity { Real q1 = 1.5, q2 = 0.06; int type = 1; };
-struct EnergyControl { int hgen = 1, rwen = 2, slnten = 1, rylen = 1; };
-struct ContactControl { Real slsfac = 0.1; Real rwpnal = 0; int islchk = 1; int shlthk = 0; int penopt = 1; };
+struct BulkViscosity { Real q1 = 1.5, q2 = 0.06; int type = 1; int btype = 0; int tstype = 0; };
+struct EnergyControl { int hgen = 1, rwen = 2, slnten = 1, rylen = 1; int irgen = 2, maten = 1, drlen = 1, disen = 1; };
+struct ContactControl { Real slsfac = 0.1; Real rwpnal = 0; int islchk = 1; int shlthk = 0; int penopt = 1; int thkchg = 0; int orien = 1; int enmass = 0; };
+/// *CONTROL_OUTPUT card 1.
+struct OutputControl { int npopt = 0, neecho = 0, nrefup = 0, iaccop = 0; Real opifs = 0; int ipnint = 0, ikedit = 100, iflush = 5000; };
 
 /// One ASCII/binary database request: output interval DT (0 = not requested).
-struct DatabaseRequest { Real dt = 0; int binary = 1; Index lcur = kInvalidIndex; };
+struct DatabaseRequest { Real dt = 0; int binary = 1; Index lcur = kInvalidIndex; int ioopt = 1; bool given = false; };
+/// *DATABASE_BINARY_D3PLOT extras (the interval itself is OutputRequests::d3plot.dt; NPLTC applied).
+struct D3plotOptions { int beam = 0; int npltc = 0; Index psetid = kInvalidIndex; };
+/// *DATABASE_EXTENT_BINARY card 1 and the main card-2/3 switches.
+struct ExtentBinary {
+  int neiph = 0, neips = 0, maxint = 3, strflg = 0, sigflg = 1, epsflg = 1, rltflg = 1, engflg = 1;
+  int cmpflg = 0, ieverp = 0, beamip = 0, dcomp = 1, shge = 1, stssz = 1, n3thdt = 2, ialemat = 1;
+  int nintsld = 1; bool given = false;
+};
 struct OutputRequests {
   DatabaseRequest d3plot, glstat, matsum, rcforc, nodout, rbdout, sphout, elout;
+  D3plotOptions d3plot_options;
+  ExtentBinary extent;
   std::vector<Index> history_nodes;    ///< *DATABASE_HISTORY_NODE(_SET), dense node indices
   std::vector<Index> history_sph;      ///< *DATABASE_HISTORY_SPH, dense particle indices
   std::vector<Index> history_solids;   ///< *DATABASE_HISTORY_SOLID (for elout)
@@ -291,6 +364,8 @@ struct Model {
   std::vector<PartSet> part_sets;   IdMap part_set_index;
   std::vector<SegmentSet> segment_sets; IdMap segment_set_index;
   std::vector<ShellSet> shell_sets; IdMap shell_set_index;
+  std::vector<SolidSet> solid_sets; IdMap solid_set_index;
+  std::vector<ShellLayup> shell_layups;  ///< per-element layups (shells of *ELEMENT_SHELL_*COMPOSITE)
   std::vector<Box> boxes;           IdMap box_index;
   std::vector<Vector> vectors;      IdMap vector_index;
 
@@ -316,7 +391,9 @@ struct Model {
   BulkViscosity bulk_viscosity;
   EnergyControl energy;
   ContactControl contact_control;
+  OutputControl output_control;
   OutputRequests output;
+  std::vector<SpcDefinition> spc_definitions;  ///< *BOUNDARY_SPC_* cards as written (spcs is per node)
 
   Physics physics;
 };

@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Binders of the simulated materials: *MAT_ELASTIC, *MAT_NULL, *MAT_PLASTIC_KINEMATIC,
+/// *MAT_PIECEWISE_LINEAR_PLASTICITY, *MAT_RIGID, *MAT_ENHANCED_COMPOSITE_DAMAGE (*MAT_054/055).
+#include <fmt/format.h>
+
+#include <cctype>
+
+#include "model/binders/binder.hpp"
+
+namespace pontoon::model::detail {
+namespace {
+
+Row whole(BuildContext& ctx, const Record& rec) {
+  Layout lay = ctx.layout(rec);
+  Row r = lay.header;
+  if (!lay.rows.empty()) r.end = lay.rows.back().end;
+  if (r.empty()) r.first = 0, r.end = static_cast<std::uint32_t>(rec.cards.size());
+  return r;
+}
+
+/// Common part of every material: MID, RO (required, > 0), title, location. Returns the dense
+/// index, or kInvalidIndex when the material cannot be registered.
+Index add_material(BuildContext& ctx, const Record& rec, const Row& r, MaterialKind kind, Material&& mat) {
+  if (!r.find("MID")) {
+    ctx.error(rec, rec.line, "MID", "the material card (MID RO ...) is missing");
+    return kInvalidIndex;
+  }
+  if (!r.has("MID")) {
+    ctx.error(rec, r.line("MID"), "MID", "material ID MID is blank");
+    return kInvalidIndex;
+  }
+  mat.id = r.i("MID");
+  mat.kind = kind;
+  mat.title = block_title(r);
+  mat.loc = ctx.loc(rec, r.line("MID"));
+  if (!r.has("RO")) {
+    ctx.error(rec, r.line("RO"), "RO", fmt::format("material {}: density RO is required", mat.id));
+  } else if (r.r("RO") <= 0) {
+    ctx.error(rec, r.line("RO"), "RO", fmt::format("material {}: density RO = {} must be positive", mat.id, r.r("RO")));
+  }
+  mat.density = r.r("RO");
+  const Index dense = static_cast<Index>(ctx.m.materials.size());
+  if (!ctx.define(Space::Material, ctx.m.material_index, mat.id, dense, rec, r.line("MID"), "MID")) return kInvalidIndex;
+  ctx.m.materials.push_back(std::move(mat));
+  return dense;
+}
+
+void require(BuildContext& ctx, const Record& rec, const Row& r, const char* field, const char* what) {
+  if (!r.has(field))
+    ctx.error(rec, r.line(field), field, fmt::format("material {}: {} {} is required", r.i("MID"), what, field));
+}
+
+void elastic_checks(BuildContext& ctx, const Record& rec, const Row& r) {
+  require(ctx, rec, r, "E", "Young's modulus");
+  const double e = r.r("E"), pr = r.r("PR");
+  if (r.has("E") && e <= 0)
+    ctx.error(rec, r.line("E"), "E", fmt::format("material {}: E = {} must be positive", r.i("MID"), e));
+  if (pr <= -1.0 || pr >= 0.5)
+    ctx.error(rec, r.line("PR"), "PR", fmt::format("material {}: Poisson's ratio PR = {} is outside (-1, 0.5)", r.i("MID"), pr));
+}
+
+}  // namespace
+
+void bind_mat_elastic(BuildContext& ctx, const Record& rec) {
+  Row r = whole(ctx, rec);
+  kernels::material::ElasticParams p;
+  p.ro = r.r("RO");
+  p.e = r.r("E");
+  p.pr = r.r("PR");
+  if (r.find("MID") && r.has("MID")) elastic_checks(ctx, rec, r);
+  Material m;
+  m.params = p;
+  add_material(ctx, rec, r, MaterialKind::Elastic, std::move(m));
+}
+
+void bind_mat_null(BuildContext& ctx, const Record& rec) {
+  Row r = whole(ctx, rec);
+  kernels::material::NullParams p;
+  p.ro = r.r("RO");
+  p.pc = r.r("PC");
+  p.mu = r.r("MU");
+  p.terod = r.r("TEROD");
+  p.cerod = r.r("CEROD");
+  p.ym = r.r("YM");
+  p.pr = r.r("PR");
+  if (p.pc > 0)
+    ctx.error(rec, r.line("PC"), "PC", fmt::format("material {}: pressure cutoff PC = {} must be <= 0", r.i("MID"), p.pc));
+  if (p.mu < 0)
+    ctx.error(rec, r.line("MU"), "MU", fmt::format("material {}: viscosity MU = {} must be >= 0", r.i("MID"), p.mu));
+  Material m;
+  m.params = p;
+  add_material(ctx, rec, r, MaterialKind::Null, std::move(m));
+}
+
+void bind_mat_plastic_kinematic(BuildContext& ctx, const Record& rec) {
+  Row r = whole(ctx, rec);
+  kernels::material::PlasticKinematicParams p;
+  p.ro = r.r("RO");
+  p.e = r.r("E");
+  p.pr = r.r("PR");
+  p.sigy = r.r("SIGY");
+  p.etan = r.r("ETAN");
+  p.beta = r.r("BETA");
+  p.src = r.r("SRC");
+  p.srp = r.r("SRP");
+  p.fs = r.r("FS");
+  p.vp = r.r("VP");
+  if (r.find("MID") && r.has("MID")) {
+    elastic_checks(ctx, rec, r);
+    require(ctx, rec, r, "SIGY", "yield stress");
+    if (p.etan < 0 || (p.e > 0 && p.etan >= p.e))
+      ctx.error(rec, r.line("ETAN"), "ETAN", fmt::format("material {}: ETAN = {} must be in [0, E)", r.i("MID"), p.etan));
+    if (p.beta < 0 || p.beta > 1)
+      ctx.error(rec, r.line("BETA"), "BETA", fmt::format("material {}: BETA = {} must be in [0, 1]", r.i("MID"), p.beta));
+  }
+  Material m;
+  m.params = p;
+  add_material(ctx, rec, r, MaterialKind::PlasticKinematic, std::move(m));
+}
+
+void bind_mat_piecewise_linear(BuildContext& ctx, const Record& rec) {
+  Row r = whole(ctx, rec);
+  kernels::material::PiecewiseLinearParams p;
+  p.ro = r.r("RO");
+  p.e = r.r("E");
+  p.pr = r.r("PR");
+  p.sigy = r.r("SIGY");
+  p.etan = r.r("ETAN");
+  p.fail = r.r("FAIL");
+  p.tdel = r.r("TDEL");
+  p.c = r.r("C");
+  p.p = r.r("P");
+  p.vp = r.r("VP");
+  // EPS1..8 / ES1..8: points up to the last one with a nonzero stress or strain.
+  int n = 0;
+  for (int k = 0; k < 8; ++k) {
+    p.eps[k] = r.r(fmt::format("EPS{}", k + 1));
+    p.es[k] = r.r(fmt::format("ES{}", k + 1));
+    if (p.eps[k] != 0 || p.es[k] != 0) n = k + 1;
+  }
+  p.n_points = n;
+  const Id lcss = r.i("LCSS"), lcsr = r.i("LCSR");
+  if (r.find("MID") && r.has("MID")) {
+    elastic_checks(ctx, rec, r);
+    if (lcss == 0 && n == 0) require(ctx, rec, r, "SIGY", "yield stress (or LCSS, or EPS/ES points)");
+    for (int k = 1; k < n; ++k)
+      if (p.eps[k] < p.eps[k - 1])
+        ctx.error(rec, r.line("EPS1"), fmt::format("EPS{}", k + 1),
+                  fmt::format("material {}: EPS{} = {} is smaller than EPS{}", r.i("MID"), k + 1, p.eps[k], k));
+  }
+  Material m;
+  m.params = p;
+  const Index dense = add_material(ctx, rec, r, MaterialKind::PiecewiseLinear, std::move(m));
+  if (dense == kInvalidIndex || (lcss == 0 && lcsr == 0)) return;
+  const std::uint32_t l1 = r.line("LCSS"), l2 = r.line("LCSR");
+  ctx.later([&ctx, &rec, dense, lcss, lcsr, l1, l2] {
+    auto& q = std::get<kernels::material::PiecewiseLinearParams>(ctx.m.materials[dense].params);
+    const std::string subj = fmt::format("material {}", ctx.m.materials[dense].id);
+    q.lcss = ctx.ref(Space::Curve, lcss, rec, l1, "LCSS", subj);
+    q.lcsr = ctx.ref(Space::Curve, lcsr, rec, l2, "LCSR", subj);
+  });
+}
+
+void bind_mat_rigid(BuildContext& ctx, const Record& rec) {
+  Row r = whole(ctx, rec);
+  kernels::material::RigidParams p;
+  p.ro = r.r("RO");
+  p.e = r.r("E");
+  p.pr = r.r("PR");
+  p.cmo = r.r("CMO");
+  p.con1 = r.r("CON1");
+  p.con2 = r.r("CON2");
+  p.xspc = r.r("XSPC");
+  p.yspc = r.r("YSPC");
+  p.zspc = r.r("ZSPC");
+  if (r.find("MID") && r.has("MID")) {
+    elastic_checks(ctx, rec, r);
+    if (p.cmo != 0 && p.cmo != 1 && p.cmo != -1 && p.cmo != 2 && p.cmo != -2)
+      ctx.error(rec, r.line("CMO"), "CMO", fmt::format("material {}: CMO = {} must be 0, +-1 or +-2", r.i("MID"), p.cmo));
+    if (p.cmo > 0 && (p.con1 < 0 || p.con1 > 7 || p.con2 < 0 || p.con2 > 7))
+      ctx.error(rec, r.line("CON1"), "CON1", fmt::format("material {}: CON1/CON2 must be constraint codes 0..7", r.i("MID")));
+  }
+  Material m;
+  m.params = p;
+  const Index dense = add_material(ctx, rec, r, MaterialKind::Rigid, std::move(m));
+  const Id spcnid = r.i("SPCNID");
+  if (dense == kInvalidIndex || spcnid == 0) return;
+  const std::uint32_t line = r.line("SPCNID");
+  ctx.later([&ctx, &rec, dense, spcnid, line] {
+    auto& q = std::get<kernels::material::RigidParams>(ctx.m.materials[dense].params);
+    q.spcnid = ctx.ref(Space::Node, spcnid, rec, line, "SPCNID", fmt::format("material {}", ctx.m.materials[dense].id));
+  });
+}
+
+void bind_mat_composite_damage(BuildContext& ctx, const Record& rec) {
+  Row r = whole(ctx, rec);
+  kernels::material::CompositeDamageParams p;
+  p.ro = r.r("RO");
+  p.ea = r.r("EA");
+  p.eb = r.r("EB");
+  p.ec = r.r("EC");
+  p.prba = r.r("PRBA");
+  p.prca = r.r("PRCA");
+  p.prcb = r.r("PRCB");
+  p.gab = r.r("GAB");
+  p.gbc = r.r("GBC");
+  p.gca = r.r("GCA");
+  p.kf = r.r("KF");
+  p.aopt = static_cast<int>(r.r("AOPT"));
+  p.twoway = r.r("2WAY");
+  p.ti = r.r("TI");
+  p.xp[0] = r.r("XP"), p.xp[1] = r.r("YP"), p.xp[2] = r.r("ZP");
+  p.a[0] = r.r("A1"), p.a[1] = r.r("A2"), p.a[2] = r.r("A3");
+  p.mangle = r.r("MANGLE");
+  p.v[0] = r.r("V1"), p.v[1] = r.r("V2"), p.v[2] = r.r("V3");
+  p.d[0] = r.r("D1"), p.d[1] = r.r("D2"), p.d[2] = r.r("D3");
+  p.dfailm = r.r("DFAILM");
+  p.dfails = r.r("DFAILS");
+  p.tfail = r.r("TFAIL");
+  p.alph = r.r("ALPH");
+  p.soft = zdef(r.r("SOFT", 1.0), 1.0);
+  p.fbrt = r.r("FBRT");
+  p.ycfac = zdef(r.r("YCFAC", 2.0), 2.0);
+  p.dfailt = r.r("DFAILT");
+  p.dfailc = r.r("DFAILC");
+  p.efs = r.r("EFS");
+  p.xc = r.r("XC");
+  p.xt = r.r("XT");
+  p.yc = r.r("YC");
+  p.yt = r.r("YT");
+  p.sc = r.r("SC");
+  // CRIT: 54 Chang-Chang, 55 Tsai-Wu; blank follows the name the deck used (*MAT_055 -> 55).
+  std::string written = rec.written_as;
+  for (auto& ch : written) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const double crit_default = written.rfind("*MAT_055", 0) == 0 ? 55.0 : 54.0;
+  p.crit = r.blank("CRIT") ? crit_default : zdef(r.r("CRIT"), crit_default);
+  p.beta = r.r("BETA");
+  p.pfl = zdef(r.r_any({"PFL", "PEL"}, 100.0), 100.0);
+  p.epsf = r.r("EPSF");
+  p.epsr = r.r("EPSR");
+  p.tsmd = zdef(r.r("TSMD", 0.9), 0.9);
+  p.soft2 = zdef(r.r("SOFT2", 1.0), 1.0);
+  p.slimt1 = r.r("SLIMT1");
+  p.slimc1 = r.r("SLIMC1");
+  p.slimt2 = r.r("SLIMT2");
+  p.slimc2 = r.r("SLIMC2");
+  p.slims = r.r("SLIMS");
+  p.ncyred = r.r("NCYRED");
+  p.softg = zdef(r.r("SOFTG", 1.0), 1.0);
+  p.dt = r.r("DT");
+  if (r.find("MID") && r.has("MID")) {
+    require(ctx, rec, r, "EA", "modulus");
+    require(ctx, rec, r, "EB", "modulus");
+    if (p.crit != 54 && p.crit != 55)
+      ctx.error(rec, r.line("CRIT"), "CRIT", fmt::format("material {}: CRIT = {} must be 54 or 55", r.i("MID"), p.crit));
+  }
+  Material m;
+  m.params = p;
+  const Index dense = add_material(ctx, rec, r, MaterialKind::CompositeDamage, std::move(m));
+  if (dense == kInvalidIndex) return;
+  struct C { const char* name; Id id; std::uint32_t line; };
+  std::vector<C> curves;
+  for (const char* n : {"LCXC", "LCXT", "LCYC", "LCYT", "LCSC"})
+    if (r.i(n) != 0) curves.push_back({n, r.i(n), r.line(n)});
+  if (curves.empty()) return;
+  ctx.later([&ctx, &rec, dense, curves] {
+    auto& q = std::get<kernels::material::CompositeDamageParams>(ctx.m.materials[dense].params);
+    const std::string subj = fmt::format("material {}", ctx.m.materials[dense].id);
+    for (const auto& c : curves) {
+      const Index k = ctx.ref(Space::Curve, c.id, rec, c.line, c.name, subj);
+      const std::string_view n = c.name;
+      if (n == "LCXC") q.lcxc = k;
+      else if (n == "LCXT") q.lcxt = k;
+      else if (n == "LCYC") q.lcyc = k;
+      else if (n == "LCYT") q.lcyt = k;
+      else q.lcsc = k;
+    }
+  });
+}
+
+}  // namespace pontoon::model::detail

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief build_model(): the binder table, the two passes and the "not simulated" warnings.
+#include "model/builder.hpp"
+
+#include <fmt/format.h>
+
+#include <set>
+#include <string_view>
+#include <unordered_map>
+
+#include "model/binders/binder.hpp"
+
+namespace pontoon::model {
+namespace detail {
+namespace {
+
+struct Entry {
+  const char* keyword;
+  Binder bind;
+};
+
+/// The binder table: one entry per keyword the model gives a meaning to (canonical names; options
+/// that change the layout, like _GENERATE, have their own entry).
+constexpr Entry kBinders[] = {
+    {"*NODE", bind_node},
+    {"*ELEMENT_SOLID", bind_element_solid},
+    {"*ELEMENT_SHELL", bind_element_shell},
+    {"*ELEMENT_SHELL_THICKNESS", bind_element_shell},
+    {"*ELEMENT_SHELL_BETA", bind_element_shell},
+    {"*ELEMENT_SPH", bind_element_sph},
+    {"*ELEMENT_SHELL_COMPOSITE", bind_element_shell_composite},
+    {"*ELEMENT_SHELL_OFFSET_COMPOSITE", bind_element_shell_composite},
+    {"*PART", bind_part},
+    {"*PART_COMPOSITE", bind_part_composite},
+    {"*SECTION_SOLID", bind_section_solid},
+    {"*SECTION_SHELL", bind_section_shell},
+    {"*SECTION_SPH", bind_section_sph},
+    {"*MAT_ELASTIC", bind_mat_elastic},
+    {"*MAT_001", bind_mat_elastic},
+    {"*MAT_NULL", bind_mat_null},
+    {"*MAT_009", bind_mat_null},
+    {"*MAT_PLASTIC_KINEMATIC", bind_mat_plastic_kinematic},
+    {"*MAT_003", bind_mat_plastic_kinematic},
+    {"*MAT_PIECEWISE_LINEAR_PLASTICITY", bind_mat_piecewise_linear},
+    {"*MAT_024", bind_mat_piecewise_linear},
+    {"*MAT_RIGID", bind_mat_rigid},
+    {"*MAT_020", bind_mat_rigid},
+    {"*MAT_ENHANCED_COMPOSITE_DAMAGE", bind_mat_composite_damage},
+    {"*MAT_054", bind_mat_composite_damage},
+    {"*MAT_055", bind_mat_composite_damage},
+    {"*EOS_GRUNEISEN", bind_eos_gruneisen},
+    {"*EOS_LINEAR_POLYNOMIAL", bind_eos_linear_polynomial},
+    {"*HOURGLASS", bind_hourglass},
+    {"*DEFINE_CURVE", bind_define_curve},
+    {"*DEFINE_BOX", bind_define_box},
+    {"*DEFINE_VECTOR", bind_define_vector},
+    {"*DEFINE_ADAPTIVE_SOLID_TO_SPH", bind_define_adaptive_solid_to_sph},
+    {"*DEFINE_SPH_TO_SPH_COUPLING", bind_define_sph_to_sph_coupling},
+    {"*SET_NODE_LIST", bind_set_node_list},
+    {"*SET_NODE", bind_set_node_list},
+    {"*SET_NODE_LIST_GENERATE", bind_set_node_list_generate},
+    {"*SET_PART_LIST", bind_set_part_list},
+    {"*SET_PART", bind_set_part_list},
+    {"*SET_PART_LIST_GENERATE", bind_set_part_list_generate},
+    {"*SET_SEGMENT", bind_set_segment},
+    {"*SET_SOLID", bind_set_solid},
+    {"*SET_SOLID_LIST", bind_set_solid},
+    {"*SET_SHELL_LIST", bind_set_shell_list},
+    {"*SET_SHELL", bind_set_shell_list},
+    {"*SET_SHELL_LIST_GENERATE", bind_set_shell_list},
+    {"*BOUNDARY_SPC_NODE", bind_boundary_spc_node},
+    {"*BOUNDARY_SPC_SET", bind_boundary_spc_set},
+    {"*BOUNDARY_PRESCRIBED_MOTION_NODE", bind_boundary_prescribed_motion_node},
+    {"*BOUNDARY_PRESCRIBED_MOTION_SET", bind_boundary_prescribed_motion_set},
+    {"*BOUNDARY_PRESCRIBED_MOTION_RIGID", bind_boundary_prescribed_motion_rigid},
+    {"*BOUNDARY_SPH_SYMMETRY_PLANE", bind_boundary_sph_symmetry_plane},
+    {"*LOAD_BODY_X", bind_load_body_x},
+    {"*LOAD_BODY_Y", bind_load_body_y},
+    {"*LOAD_BODY_Z", bind_load_body_z},
+    {"*LOAD_BODY_PARTS", bind_load_body_parts},
+    {"*INITIAL_VELOCITY", bind_initial_velocity},
+    {"*INITIAL_VELOCITY_GENERATION", bind_initial_velocity_generation},
+    {"*INITIAL_VELOCITY_NODE", bind_initial_velocity_node},
+    {"*CONTACT_AUTOMATIC_NODES_TO_SURFACE", bind_contact},
+    {"*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", bind_contact},
+    {"*CONTACT_TIED_NODES_TO_SURFACE", bind_contact},
+    {"*CONTACT_TIED_SHELL_EDGE_TO_SURFACE", bind_contact},
+    {"*CONSTRAINED_NODAL_RIGID_BODY", bind_constrained_nodal_rigid_body},
+    {"*CONSTRAINED_EXTRA_NODES_NODE", bind_constrained_extra_nodes_node},
+    {"*CONSTRAINED_EXTRA_NODES_SET", bind_constrained_extra_nodes_set},
+    {"*CONSTRAINED_RIGID_BODIES", bind_constrained_rigid_bodies},
+    {"*CONTROL_TERMINATION", bind_control_termination},
+    {"*CONTROL_TIMESTEP", bind_control_timestep},
+    {"*CONTROL_SHELL", bind_control_shell},
+    {"*CONTROL_SPH", bind_control_sph},
+    {"*CONTROL_HOURGLASS", bind_control_hourglass},
+    {"*CONTROL_BULK_VISCOSITY", bind_control_bulk_viscosity},
+    {"*CONTROL_ENERGY", bind_control_energy},
+    {"*CONTROL_CONTACT", bind_control_contact},
+    {"*CONTROL_OUTPUT", bind_control_output},
+    {"*DATABASE_BINARY_D3PLOT", bind_database_binary_d3plot},
+    {"*DATABASE_EXTENT_BINARY", bind_database_extent_binary},
+    {"*DATABASE_GLSTAT", bind_database_ascii},
+    {"*DATABASE_MATSUM", bind_database_ascii},
+    {"*DATABASE_RCFORC", bind_database_ascii},
+    {"*DATABASE_NODOUT", bind_database_ascii},
+    {"*DATABASE_RBDOUT", bind_database_ascii},
+    {"*DATABASE_SPHOUT", bind_database_ascii},
+    {"*DATABASE_ELOUT", bind_database_ascii},
+    {"*DATABASE_HISTORY_NODE", bind_database_history_node},
+    {"*DATABASE_HISTORY_NODE_SET", bind_database_history_node_set},
+    {"*DATABASE_HISTORY_SPH", bind_database_history_sph},
+    {"*DATABASE_HISTORY_SPH_SET", bind_database_history_sph},
+    {"*DATABASE_HISTORY_SOLID", bind_database_history_solid},
+    {"*DATABASE_HISTORY_SOLID_SET", bind_database_history_solid_set},
+};
+
+const std::unordered_map<std::string_view, Binder>& table() {
+  static const auto t = [] {
+    std::unordered_map<std::string_view, Binder> m;
+    for (const auto& e : kBinders) m.emplace(e.keyword, e.bind);
+    return m;
+  }();
+  return t;
+}
+
+/// Keywords the reader handles itself (structure, parameters, includes): never "not simulated".
+bool structural(const std::string& kw) {
+  static const char* prefixes[] = {"*KEYWORD", "*TITLE", "*PARAMETER", "*INCLUDE", "*COMMENT", "*END"};
+  for (const char* p : prefixes)
+    if (kw.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+/// Data rows of a block whose first field is an ID of `pool` (for keywords without a binder).
+void register_foreign(BuildContext& ctx, const Record& rec) {
+  std::string pool = rec.schema->id_pool;
+  if (pool.empty()) return;
+  const std::string& kw = rec.keyword();
+  if (kw.rfind("*MAT_ADD_", 0) == 0) return;  // adds to an existing material; defines none
+  // Thermal materials have their own ID space (referenced by TMID).
+  if (kw.rfind("*MAT_THERMAL_", 0) == 0) pool = "material_thermal";
+  Layout lay = ctx.layout(rec);
+  std::vector<std::uint32_t> firsts;
+  // The first data card of the block (option pre-cards such as TITLE/ID are skipped) holds the
+  // ID; for pure tables (no card before the repeated rows) every row holds one.
+  std::set<const keyword::CardSchema*> pre;
+  for (const auto& o : rec.schema->options)
+    for (const auto& c : o.cards) pre.insert(&c);
+  for (std::uint32_t k = lay.header.first; k < lay.header.end; ++k)
+    if (!pre.count(rec.cards[k].schema)) {
+      firsts.push_back(k);
+      break;
+    }
+  if (firsts.empty())
+    for (const Row& r : lay.rows) firsts.push_back(r.first);
+  auto& ids = ctx.foreign[pool];
+  for (std::uint32_t k : firsts) {
+    const keyword::Card& c = rec.cards[k];
+    if (!c.schema) continue;
+    for (std::size_t f = 0; f < c.schema->fields.size(); ++f) {
+      if (c.schema->fields[f].unused) continue;
+      if (c.first + f >= rec.values.size()) break;
+      const Value& v = rec.values[c.first + f];
+      if (v.kind == Value::Kind::Int && v.i != 0) {
+        auto [it, fresh] = ids.emplace(v.i, &rec);
+        if (!fresh)
+          ctx.error(rec, c.line, c.schema->fields[f].name,
+                    fmt::format("duplicate {} ID {} (first defined by {} at {}:{})", pool, v.i, it->second->keyword(),
+                                ctx.deck.file(it->second->file), it->second->line));
+      }
+      break;
+    }
+  }
+}
+
+/// IDs defined both by a bound keyword and by one that is only read: still duplicates.
+void check_foreign_clashes(BuildContext& ctx) {
+  const std::pair<Space, const IdMap*> maps[] = {
+      {Space::Part, &ctx.m.part_index},        {Space::Section, &ctx.m.section_index},
+      {Space::Material, &ctx.m.material_index}, {Space::Eos, &ctx.m.eos_index},
+      {Space::Hourglass, &ctx.m.hourglass_index}, {Space::Curve, &ctx.m.curve_index},
+      {Space::NodeSet, &ctx.m.node_set_index}, {Space::PartSet, &ctx.m.part_set_index},
+      {Space::SegmentSet, &ctx.m.segment_set_index}, {Space::ShellSet, &ctx.m.shell_set_index},
+      {Space::SolidSet, &ctx.m.solid_set_index},
+      {Space::Box, &ctx.m.box_index},          {Space::Vector, &ctx.m.vector_index}};
+  for (const auto& [space, map] : maps) {
+    auto pool = ctx.foreign.find(space_pool(space));
+    if (pool == ctx.foreign.end()) continue;
+    for (const auto& [id, rec] : pool->second) {
+      if (!map->contains(id)) continue;
+      std::string first;
+      if (auto f = ctx.defined_at[space].find(id); f != ctx.defined_at[space].end())
+        first = fmt::format(" (also defined at {}:{})", f->second.file, f->second.line);
+      ctx.error(*rec, rec->line, "", fmt::format("duplicate {} ID {}{}", space_name(space), id, first));
+    }
+  }
+}
+
+}  // namespace
+
+Binder find_binder(const Record& rec) {
+  const auto& t = table();
+  const std::string& kw = rec.keyword();
+  // An option that selects a different layout has its own entry: *SET_NODE_LIST + GENERATE.
+  for (const auto& opt : rec.options) {
+    auto it = t.find(kw + "_" + opt);
+    if (it != t.end()) return it->second;
+  }
+  if (auto it = t.find(kw); it != t.end()) return it->second;
+  if (rec.schema) {
+    for (const auto& a : rec.schema->aliases)
+      if (auto it = t.find(a); it != t.end()) return it->second;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> bound_keywords() {
+  std::vector<std::string> out;
+  for (const auto& e : kBinders) out.emplace_back(e.keyword);
+  return out;
+}
+
+}  // namespace detail
+
+std::vector<std::string> bound_keywords() { return detail::bound_keywords(); }
+
+const char* section_keyword(const Section& s) {
+  if (s.id < 0) return "*PART_COMPOSITE";
+  if (std::holds_alternative<SolidSection>(s.data)) return "*SECTION_SOLID";
+  if (std::holds_alternative<ShellSection>(s.data)) return "*SECTION_SHELL";
+  return "*SECTION_SPH";
+}
+
+const char* material_keyword(MaterialKind k) {
+  switch (k) {
+    case MaterialKind::Elastic: return "*MAT_ELASTIC";
+    case MaterialKind::Null: return "*MAT_NULL";
+    case MaterialKind::PlasticKinematic: return "*MAT_PLASTIC_KINEMATIC";
+    case MaterialKind::PiecewiseLinear: return "*MAT_PIECEWISE_LINEAR_PLASTICITY";
+    case MaterialKind::Rigid: return "*MAT_RIGID";
+    case MaterialKind::CompositeDamage: return "*MAT_ENHANCED_COMPOSITE_DAMAGE";
+  }
+  return "?";
+}
+
+const char* eos_keyword(EosKind k) {
+  return k == EosKind::Gruneisen ? "*EOS_GRUNEISEN" : "*EOS_LINEAR_POLYNOMIAL";
+}
+
+Model build_model(const keyword::Deck& deck, Diagnostics& diag) {
+  using namespace detail;
+  Model m;
+  m.title = deck.title;
+  BuildContext ctx(deck, diag, m);
+  std::set<std::string> warned;
+  // Pass 1: every block registers what it defines.
+  for (const Record& rec : deck.records) {
+    if (rec.directive || !rec.schema) continue;  // directives; unknown keywords (reported by the reader)
+    const std::string& kw = rec.keyword();
+    if (structural(kw)) continue;
+    if (Binder b = find_binder(rec)) {
+      b(ctx, rec);
+      continue;
+    }
+    if (rec.schema->support == keyword::Support::Ignored) continue;
+    register_foreign(ctx, rec);
+    std::string name = kw;
+    for (const auto& o : rec.options)
+      if (o != "TITLE" && o != "ID") name += "_" + o;
+    if (warned.insert(name).second)
+      ctx.warning(rec, rec.line, "", fmt::format("{} is read but not simulated", name));
+  }
+  // Pass 2: cross references (set members first, then everything that uses them).
+  ctx.build_node_lookup();
+  for (auto& f : ctx.deferred_early) f();
+  for (auto& f : ctx.deferred) f();
+  check_foreign_clashes(ctx);
+  validate(ctx);
+  return m;
+}
+
+}  // namespace pontoon::model

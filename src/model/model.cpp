@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Out-of-line members of the model types (Curve::eval).
+#include <algorithm>
+
+#include "model/model.hpp"
+
+namespace pontoon::model {
+
+Real Curve::eval(Real x) const {
+  if (a.empty()) return 0;
+  if (x <= a.front()) return o.front();
+  if (x >= a.back()) return o.back();
+  const auto it = std::upper_bound(a.begin(), a.end(), x);
+  const std::size_t k = static_cast<std::size_t>(it - a.begin());  // a[k-1] <= x < a[k]
+  const Real x0 = a[k - 1], x1 = a[k];
+  if (x1 == x0) return o[k];
+  const Real t = (x - x0) / (x1 - x0);
+  return o[k - 1] + t * (o[k] - o[k - 1]);
+}
+
+}  // namespace pontoon::model

@@ -1,0 +1,23 @@
+# Command-line tests of `pontoon` (label cli): exit codes, JSON, dump, format, corpus, docs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(_cli ${CMAKE_CURRENT_SOURCE_DIR})
+set(_env "PONTOON_KEYWORDS=${PROJECT_SOURCE_DIR}/keywords")
+foreach(case check_good check_bad check_json dump format usage)
+  add_test(NAME cli_${case}
+    COMMAND ${Python3_EXECUTABLE} ${_cli}/cli_test.py $<TARGET_FILE:pontoon> ${_cli}/data ${case})
+  set_tests_properties(cli_${case} PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${_env}")
+endforeach()
+
+# Every file of the public corpus reads and builds without crash or hang (60 s per file).
+add_test(NAME cli_corpus
+  COMMAND ${Python3_EXECUTABLE} ${_cli}/corpus_test.py $<TARGET_FILE:pontoon> ${PROJECT_SOURCE_DIR}/../shared/corpus)
+set_tests_properties(cli_corpus PROPERTIES LABELS cli TIMEOUT 1800 ENVIRONMENT "${_env}")
+
+# docs/keywords.md is generated from keywords/ and must be current.
+add_test(NAME cli_keywords_doc
+  COMMAND ${Python3_EXECUTABLE} ${_cli}/keywords_doc_test.py $<TARGET_FILE:pontoon> ${PROJECT_SOURCE_DIR}/docs/keywords.md)
+set_tests_properties(cli_keywords_doc PROPERTIES LABELS cli ENVIRONMENT "${_env}")
+
+# Every keyword marked support="simulated" has a binder in the model.
+add_test(NAME cli_keywords_bound COMMAND $<TARGET_FILE:pontoon> keywords --check-binders)
+set_tests_properties(cli_keywords_bound PROPERTIES LABELS cli ENVIRONMENT "${_env}")

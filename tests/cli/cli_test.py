@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Command-line tests of `pontoon`: exit codes, JSON keys, dump, format round trip.
+
+usage: cli_test.py PONTOON DATA_DIR CASE
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def run(exe, *args):
+    p = subprocess.run([exe, *args], capture_output=True, text=True, errors="replace", timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def fail(msg):
+    print("FAIL:", msg)
+    sys.exit(1)
+
+
+def expect(cond, msg):
+    if not cond:
+        fail(msg)
+
+
+DIAG_KEYS = {"file", "line", "keyword", "field", "message"}
+
+
+def case_check_good(exe, data):
+    rc, out, err = run(exe, "check", os.path.join(data, "good.k"))
+    print(out, err)
+    expect(rc == 0, f"check good.k: exit {rc}, expected 0")
+    expect("physics: SPH, shells, rigid bodies, contact" in out, "physics line")
+    expect("part 1 \"water\": section 1 *SECTION_SPH, material 1 *MAT_NULL, EOS 21 *EOS_GRUNEISEN" in out, "part line")
+    expect("end time: 0.001" in out, "end time")
+
+
+def case_check_bad(exe, data):
+    rc, out, err = run(exe, "check", os.path.join(data, "bad.k"))
+    print(out, err)
+    expect(rc == 2, f"check bad.k: exit {rc}, expected 2")
+    expect("bad.k:14: *ELEMENT_SOLID: element 1 node N2 = 77 is not defined" in out, "node message")
+    expect("bad.k:10: *PART: part 1: MID = 9: material 9 is not defined" in out, "material message")
+
+
+def case_check_json(exe, data):
+    for name, ok in (("good.k", True), ("bad.k", False)):
+        rc, out, err = run(exe, "check", "--json", os.path.join(data, name))
+        expect(rc == (0 if ok else 2), f"check --json {name}: exit {rc}")
+        j = json.loads(out)
+        for key in ("ok", "errors", "warnings", "counts", "parts", "physics"):
+            expect(key in j, f"{name}: key {key} missing")
+        expect(j["ok"] is ok, f"{name}: ok = {j['ok']}")
+        for d in j["errors"] + j["warnings"]:
+            expect(set(d) == DIAG_KEYS, f"{name}: diagnostic keys {sorted(d)}")
+        if ok:
+            expect(j["counts"]["nodes"] == 6 and j["counts"]["sph_particles"] == 2 and j["counts"]["shells"] == 1,
+                   f"counts {j['counts']}")
+            expect(j["parts"][0]["eos"] == {"id": 21, "kind": "*EOS_GRUNEISEN"}, f"part eos {j['parts'][0]}")
+            expect(j["physics"] == {"sph": True, "solids": False, "shells": True, "rigid": True, "contact": True,
+                                    "composites": False}, f"physics {j['physics']}")
+        else:
+            e = [d for d in j["errors"] if d["field"] == "N2"]
+            expect(e and e[0]["line"] == 14 and e[0]["keyword"] == "*ELEMENT_SOLID", f"errors {j['errors']}")
+    rc, out, err = run(exe, "check", "--json", "--strict", os.path.join(data, "good.k"))
+    expect(rc in (0, 2), "strict exit code")
+
+
+def case_dump(exe, data):
+    rc, out, err = run(exe, "dump", os.path.join(data, "good.k"))
+    expect(rc == 0, f"dump exit {rc}: {err}")
+    j = json.loads(out)
+    recs = {r["keyword"]: r for r in j["records"]}
+    eos = recs["*EOS_GRUNEISEN"]
+    expect(eos["line"] == 16 and eos["file"].endswith("good.k"), f"eos location {eos['line']} {eos['file']}")
+    c = eos["cards"][0]
+    expect(c["EOSID"] == 21 and isinstance(c["EOSID"], int), f"EOSID {c}")
+    expect(c["C"] == 1482.0 and isinstance(c["C"], float), f"C {c}")
+    expect(c["S2"] == 0.0 and c["GAMAO"] == 0.0, f"blank fields take their defaults {c}")
+    nodes = recs["*NODE"]["cards"]
+    expect(len(nodes) == 6 and nodes[1]["X"] == 0.01, "one object per node row")
+    expect(recs["*PART"]["cards"][0]["HEADING"] == "water", "part heading")
+
+
+def case_format(exe, data):
+    for flag in ("--fixed", "--long", "--free", "--i10"):
+        with tempfile.TemporaryDirectory() as tmp:
+            out_path = os.path.join(tmp, "out.k")
+            rc, out, err = run(exe, "format", os.path.join(data, "good.k"), flag, "-o", out_path)
+            expect(rc == 0, f"format {flag}: exit {rc}: {err}")
+            rc1, j1, _ = run(exe, "check", "--json", os.path.join(data, "good.k"))
+            rc2, j2, _ = run(exe, "check", "--json", out_path)
+            expect(rc2 == 0, f"formatted deck ({flag}) does not check: {j2}")
+            a, b = json.loads(j1), json.loads(j2)
+            expect(a["counts"] == b["counts"] and a["parts"] == b["parts"] and a["physics"] == b["physics"],
+                   f"format {flag} changed the model")
+    rc, out, err = run(exe, "format", os.path.join(data, "good.k"))
+    expect(rc == 0 and "*EOS_GRUNEISEN" in out, "format to stdout")
+
+
+def case_usage(exe, data):
+    expect(run(exe, "--help")[0] == 0, "--help")
+    rc, out, _ = run(exe, "--version")
+    expect(rc == 0 and out.startswith("pontoon "), "--version")
+    expect(run(exe, "frobnicate")[0] == 2, "unknown command exits 2")
+    expect(run(exe)[0] == 2, "no command exits 2")
+    expect(run(exe, "check")[0] == 2, "check without deck exits 2")
+    expect(run(exe, "check", os.path.join(data, "does-not-exist.k"))[0] == 2, "missing deck exits 2")
+    rc, out, _ = run(exe, "keywords")
+    expect(rc == 0 and "*SECTION_SPH" in out and "simulated" in out, "keywords listing")
+
+
+CASES = {k[5:]: v for k, v in globals().items() if k.startswith("case_")}
+
+if __name__ == "__main__":
+    exe, data, case = sys.argv[1], sys.argv[2], sys.argv[3]
+    CASES[case](exe, data)
+    print("PASS", case)

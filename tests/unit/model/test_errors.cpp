@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Each class of bad input gives its specific message with file, line, keyword and field,
+/// and all errors of a deck are collected.
+#include <gtest/gtest.h>
+
+#include "test_helpers.hpp"
+
+using namespace pontoon;
+using pontoon::test::build;
+using pontoon::test::kTermination;
+
+namespace {
+
+/// A valid one-element solid deck; tests append or replace parts of it.
+std::string solid_deck(const std::string& extra = "") {
+  return std::string(kTermination) + R"(*NODE
+1,0,0,0
+2,1,0,0
+3,1,1,0
+4,0,1,0
+5,0,0,1
+6,1,0,1
+7,1,1,1
+8,0,1,1
+*PART
+block
+1,1,1
+*SECTION_SOLID
+1
+*MAT_ELASTIC
+1,7800.0,2.1e11,0.3
+)" + extra;
+}
+
+void expect_error(const test::Built& b, const std::string& text, int line, const std::string& keyword,
+                  const std::string& field) {
+  const Diagnostic* d = b.find(text);
+  ASSERT_NE(d, nullptr) << "no diagnostic containing '" << text << "' in:\n" << b.messages();
+  EXPECT_EQ(d->severity, Severity::Error) << d->to_string();
+  EXPECT_EQ(d->loc.file, "deck.k") << d->to_string();
+  if (line > 0) {
+    EXPECT_EQ(d->loc.line, line) << d->to_string();
+  }
+  EXPECT_EQ(d->keyword, keyword) << d->to_string();
+  EXPECT_EQ(d->field, field) << d->to_string();
+}
+
+}  // namespace
+
+TEST(ModelErrors, ValidBaseDeck) {
+  auto b = build(solid_deck("*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n"));
+  EXPECT_FALSE(b.diag.has_errors()) << b.messages();
+}
+
+TEST(ModelErrors, ElementWithUndefinedNode) {
+  auto b = build(solid_deck("*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,77\n"));
+  // Lines: 1-2 termination, 3-11 nodes, 12-14 part, 15-16 section, 17-18 material, 19 keyword.
+  expect_error(b, "element 1 node N8 = 77 is not defined", 20, "*ELEMENT_SOLID", "N8");
+  EXPECT_EQ(b.find("element 1 node N8 = 77 is not defined")->to_string(),
+            "deck.k:20: *ELEMENT_SOLID: element 1 node N8 = 77 is not defined");
+}
+
+TEST(ModelErrors, DuplicateIds) {
+  auto b = build(solid_deck("*NODE\n3,5,5,5\n*MAT_ELASTIC\n1,1.0,1.0,0.3\n*PART\nagain\n1,1,1\n"
+                            "*SECTION_SOLID\n1\n*DEFINE_CURVE\n5\n0,0\n*DEFINE_CURVE\n5\n0,0\n"));
+  expect_error(b, "duplicate node ID 3", 20, "*NODE", "NID");
+  expect_error(b, "duplicate material ID 1 (first defined at deck.k:18)", 22, "*MAT_ELASTIC", "MID");
+  expect_error(b, "duplicate part ID 1 (first defined at deck.k:14)", 25, "*PART", "PID");
+  expect_error(b, "duplicate section ID 1", 27, "*SECTION_SOLID", "SECID");
+  expect_error(b, "duplicate curve ID 5", 32, "*DEFINE_CURVE", "LCID");
+  EXPECT_GE(b.diag.error_count(), 5u) << b.messages();  // all of them, not just the first
+}
+
+TEST(ModelErrors, MissingReferences) {
+  auto b = build(std::string(kTermination) + R"(*NODE
+1,0,0,0
+*PART
+p
+1,8,9,10,11
+*SET_NODE_LIST
+1
+1,2
+*BOUNDARY_SPC_SET
+33,0,1
+*BOUNDARY_PRESCRIBED_MOTION_NODE
+1,1,0,44
+*ELEMENT_SPH
+1,5,1.0
+)");
+  expect_error(b, "part 1: SECID = 8: section 8 is not defined", 7, "*PART", "SECID");
+  expect_error(b, "part 1: MID = 9: material 9 is not defined", 7, "*PART", "MID");
+  expect_error(b, "part 1: EOSID = 10: EOS 10 is not defined", 7, "*PART", "EOSID");
+  expect_error(b, "part 1: HGID = 11: hourglass 11 is not defined", 7, "*PART", "HGID");
+  expect_error(b, "node set 1 node NID2 = 2 is not defined", 10, "*SET_NODE_LIST", "NID2");
+  expect_error(b, "NSID = 33: node set 33 is not defined", 12, "*BOUNDARY_SPC_SET", "NSID");
+  expect_error(b, "LCID = 44: curve 44 is not defined", 14, "*BOUNDARY_PRESCRIBED_MOTION_NODE", "LCID");
+  expect_error(b, "particle 1: PID = 5: part 5 is not defined", 16, "*ELEMENT_SPH", "PID");
+}
+
+TEST(ModelErrors, RequiredCardsAndFields) {
+  auto b = build(std::string(kTermination) + "*PART\nheading only\n*MAT_NULL\n7\n");
+  expect_error(b, "part card (PID SECID MID ...) is missing", 0, "*PART", "PID");
+  expect_error(b, "material 7: density RO is required", 6, "*MAT_NULL", "RO");
+}
+
+TEST(ModelErrors, SectionKindMustFitElements) {
+  auto b = build(std::string(kTermination) + R"(*NODE
+1,0,0,0
+*PART
+water
+1,2,3
+*SECTION_SHELL
+2
+0.1,0.1,0.1,0.1
+*MAT_NULL
+3,1000.0
+*EOS_GRUNEISEN
+1,1480
+*ELEMENT_SPH
+1,1,0.001
+)");
+  expect_error(b, "part 1 has section 2 of type *SECTION_SHELL but its elements are *ELEMENT_SPH, which need *SECTION_SPH",
+               7, "*PART", "SECID");
+}
+
+TEST(ModelErrors, NullMaterialNeedsEos) {
+  auto b = build(std::string(kTermination) + R"(*NODE
+1,0,0,0
+*PART
+water
+1,2,3
+*SECTION_SPH
+2
+*MAT_NULL
+3,1000.0
+*ELEMENT_SPH
+1,1,0.001
+)");
+  expect_error(b, "part 1 uses *MAT_NULL on *ELEMENT_SPH without an EOS", 7, "*PART", "EOSID");
+}
+
+TEST(ModelErrors, TerminationMissingOrNotPositive) {
+  auto missing = build("*NODE\n1,0,0,0\n");
+  expect_error(missing, "*CONTROL_TERMINATION is missing", 0, "*CONTROL_TERMINATION", "ENDTIM");
+  auto zero = build("*CONTROL_TERMINATION\n0.0\n");
+  expect_error(zero, "ENDTIM = 0 must be positive", 2, "*CONTROL_TERMINATION", "ENDTIM");
+}
+
+TEST(ModelErrors, RigidOnlyConstraints) {
+  auto b = build(solid_deck("*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n*DEFINE_CURVE\n1\n0,0\n"
+                            "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n1,1,0,1\n"));
+  const Diagnostic* d = b.find("part 1 is not rigid");
+  ASSERT_NE(d, nullptr) << b.messages();
+  EXPECT_EQ(d->keyword, "*BOUNDARY_PRESCRIBED_MOTION_RIGID");
+}
+
+TEST(ModelErrors, ManyBadElementsAreSummarised) {
+  std::string els = "*ELEMENT_SOLID\n";
+  for (int e = 1; e <= 100; ++e) els += std::to_string(e) + ",1,1,2,3,4,5,6,7,99\n";
+  auto b = build(solid_deck(els));
+  EXPECT_EQ(b.count("is not defined"), 20u) << b.messages();
+  EXPECT_TRUE(b.has(Severity::Error, "80 more elements with undefined nodes")) << b.messages();
+}
+
+TEST(ModelErrors, ReferenceToParsedOnlyKeywordIsAWarning) {
+  auto b = build(solid_deck("*ELEMENT_SOLID\n1,2,1,2,3,4,5,6,7,8\n*PART\nj\n2,1,15\n*MAT_JOHNSON_COOK\n15,7800,8.0e10,2.0e11,0.3\n"));
+  EXPECT_FALSE(b.has(Severity::Error, "material 15 is not defined")) << b.messages();
+  EXPECT_TRUE(b.has(Severity::Warning, "material 15 is defined by *MAT_JOHNSON_COOK, which is read but not simulated"))
+      << b.messages();
+}
