@@ -39,6 +39,19 @@ struct CubicBSpline {
   static Real w(Real r, Real h) { const Real ih = 1 / h; return sigma * ipow<D>(ih) * theta(r * ih); }
   /// grad_i W = F * (x_i - x_j).
   static Real f(Real r, Real h) { const Real ih = 1 / h; return sigma * ipow<D + 2>(ih) * dtheta_over_q(r * ih); }
+  /// Branch-free F for vectorised loops: r2 = r^2, r = sqrt(r2), ih = 1/h; 0 outside the support.
+  static Real f_fast(Real r, Real ih) {
+    const Real q = r * ih;
+    const Real t = q < 2 ? 2 - q : 0;
+    const Real inner = -3 + 2.25 * q;
+    const Real outer = -0.75 * t * t / (q > 1 ? q : 1);
+    return sigma * ipow<D + 2>(ih) * (q < 1 ? inner : outer);
+  }
+  /// Same from q = r/h, 1/h and 1/q (callers that share one division for several reciprocals).
+  static Real f_q(Real q, Real ih, Real iq) {
+    const Real t = q < 2 ? 2 - q : 0;
+    return sigma * ipow<D + 2>(ih) * (q < 1 ? -3 + 2.25 * q : -0.75 * t * t * iq);
+  }
   template <int P> static constexpr Real ipow(Real a) { Real r = 1; for (int k = 0; k < P; ++k) r *= a; return r; }
 };
 
@@ -58,6 +71,18 @@ struct QuinticSpline {
   }
   static Real w(Real r, Real h) { const Real ih = 1 / h; return sigma * CubicBSpline<D>::template ipow<D>(ih) * theta(r * ih); }
   static Real f(Real r, Real h) { const Real ih = 1 / h; return sigma * CubicBSpline<D>::template ipow<D + 2>(ih) * dtheta_over_q(r * ih); }
+  static Real f_fast(Real r, Real ih) {
+    const Real q = r * ih;
+    const Real a = q < 3 ? 3 - q : 0, b = q < 2 ? 2 - q : 0, c = q < 1 ? 1 - q : 0;
+    const Real num = -5 * a * a * a * a + 30 * b * b * b * b - 75 * c * c * c * c;
+    const Real fq = q < 1e-6 ? Real(-120) : num / (q > 1e-6 ? q : 1);
+    return sigma * CubicBSpline<D>::template ipow<D + 2>(ih) * fq;
+  }
+  static Real f_q(Real q, Real ih, Real iq) {
+    const Real a = q < 3 ? 3 - q : 0, b = q < 2 ? 2 - q : 0, c = q < 1 ? 1 - q : 0;
+    const Real num = -5 * a * a * a * a + 30 * b * b * b * b - 75 * c * c * c * c;
+    return sigma * CubicBSpline<D>::template ipow<D + 2>(ih) * (q < 1e-6 ? Real(-120) : num * iq);
+  }
 };
 
 /// Wendland C2, written on q in [0, 2] (support 2h like the cubic spline).
@@ -80,6 +105,13 @@ struct WendlandC2 {
   }
   static Real w(Real r, Real h) { const Real ih = 1 / h; return sigma * CubicBSpline<D>::template ipow<D>(ih) * theta(r * ih); }
   static Real f(Real r, Real h) { const Real ih = 1 / h; return sigma * CubicBSpline<D>::template ipow<D + 2>(ih) * dtheta_over_q(r * ih); }
+  static Real f_fast(Real r, Real ih) {
+    const Real q = r * ih;
+    const Real t = q < 2 ? 1 - 0.5 * q : 0;
+    if constexpr (D == 1) return sigma * ih * ih * ih * (-3 * t * t);
+    else return sigma * CubicBSpline<D>::template ipow<D + 2>(ih) * (-5 * t * t * t);
+  }
+  static Real f_q(Real q, Real ih, Real /*iq*/) { return f_fast(q / ih, ih); }
 };
 
 /// Support radius factor of a kernel code.

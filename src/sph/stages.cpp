@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The SPH stages (neighbours, forces, update) and their factory.
+#include "sph/stages.hpp"
+
+#include "model/model.hpp"
+#include "sph/register.hpp"
+#include "state/state.hpp"
+
+namespace pontoon::sph {
+
+namespace {
+
+class NeighbourStage final : public state::Stage {
+ public:
+  explicit NeighbourStage(std::shared_ptr<System> s) : sys_(std::move(s)) {}
+  std::string_view name() const override { return "sph.neighbours"; }
+  state::Phase phase() const override { return state::Phase::PreStep; }
+  void initialize(state::StepContext& ctx) override {
+    sys_->initialize(ctx.state->body_acceleration, ctx.state->nodes.v, ctx.time);
+  }
+  void run(state::StepContext& ctx) override { sys_->pre_step(ctx.time); }
+
+ private:
+  std::shared_ptr<System> sys_;
+};
+
+class ForceStage final : public state::Stage {
+ public:
+  explicit ForceStage(std::shared_ptr<System> s) : sys_(std::move(s)) {}
+  std::string_view name() const override { return "sph.forces"; }
+  state::Phase phase() const override { return state::Phase::InternalForce; }
+  void run(state::StepContext&) override { sys_->interact(); }
+  state::DtBound stable_dt(const state::StepContext&) const override {
+    state::DtBound b;
+    b.dt = sys_->stable_dt(&b.id);
+    b.kind = "sph";
+    return b;
+  }
+  void tally_energy(state::EnergyTally& e) const override {
+    const auto& P = sys_->particles();
+    std::vector<Real> pi, pk;
+    sys_->part_energies(pi, pk);
+    Real ie = 0, ke = 0, mass = 0;
+    Vec3 mom = Vec3::Zero();
+    for (std::size_t k = 0; k < P.size(); ++k) {
+      mass += P.mass[k];
+      mom += P.mass[k] * P.v[k];
+    }
+    for (std::size_t p = 0; p < pi.size(); ++p) { ie += pi[p]; ke += pk[p]; }
+    e.internal += ie;
+    e.kinetic += ke;
+    e.momentum += mom;
+    e.mass += mass;
+    if (e.part_internal)
+      for (std::size_t p = 0; p < pi.size() && p < e.part_internal->size(); ++p) (*e.part_internal)[p] += pi[p];
+  }
+  void contribute_frame(state::Frame& f) const override { sys_->frame(f); }
+  void contribute_history(state::HistorySample& h) const override {
+    const auto& P = sys_->particles();
+    if (!h.parts.empty()) {
+      std::vector<Real> pi, pk;
+      sys_->part_energies(pi, pk);
+      for (std::size_t p = 0; p < pk.size() && p < h.parts.size(); ++p) h.parts[p].kinetic += pk[p];
+      for (std::size_t k = 0; k < P.size(); ++k) {
+        const auto p = static_cast<std::size_t>(P.part[k]);
+        if (p >= h.parts.size()) continue;
+        h.parts[p].mass += P.mass[k];
+        h.parts[p].momentum += P.mass[k] * P.v[k];
+      }
+    }
+    if (h.due == 0 || h.is_due(state::kSphout)) sys_->history(h);
+  }
+  std::string health_check(const state::StepContext&) const override { return sys_->health(); }
+
+ private:
+  std::shared_ptr<System> sys_;
+};
+
+class UpdateStage final : public state::Stage {
+ public:
+  explicit UpdateStage(std::shared_ptr<System> s) : sys_(std::move(s)) {}
+  std::string_view name() const override { return "sph.update"; }
+  state::Phase phase() const override { return state::Phase::Update; }
+  void run(state::StepContext& ctx) override {
+    // Same central difference as the engine's nodes: v^{n+1/2} = v^{n-1/2} + dt_velocity a^n,
+    // x^{n+1} = x^n + dt v^{n+1/2}.
+    const Real dtv = ctx.dt_velocity > 0 ? ctx.dt_velocity : ctx.dt;
+    sys_->update(dtv, ctx.dt, ctx.state->body_acceleration, ctx.time);
+  }
+
+ private:
+  std::shared_ptr<System> sys_;
+};
+
+}  // namespace
+
+bool SphFactory::needed_by(const model::Model& m) const { return m.sph.size() > 0; }
+
+std::vector<std::unique_ptr<state::Stage>> SphFactory::create(const model::Model& m, state::State& s) const {
+  auto ps = std::make_shared<state::ParticleSet>();
+  s.particles = ps;
+  auto sys = std::make_shared<System>(m, ps, opt_);
+  last_ = sys;
+  std::vector<std::unique_ptr<state::Stage>> out;
+  out.push_back(std::make_unique<NeighbourStage>(sys));
+  out.push_back(std::make_unique<ForceStage>(sys));
+  out.push_back(std::make_unique<UpdateStage>(sys));
+  return out;
+}
+
+void register_stages(state::StageRegistry& reg) { reg.add(std::make_unique<SphFactory>()); }
+
+}  // namespace pontoon::sph

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The SPH solver core shared by the SPH stages: setup from the model, neighbour search,
+/// symmetry-plane ghosts, the interaction pass (eqs. 3.34-3.36) and the particle update.
+///
+/// One code path for IDIM = 2 and 3 (templated on the dimension internally). Every loop is a
+/// gather over the particle's own neighbour list in a fixed order, so results are bit-identical
+/// for any OpenMP thread count and for any input order of the particles (the storage order is
+/// canonical: sorted by (cell key, original index)). See docs/sph.md.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "kernels/material/null.hpp"
+#include "sph/eos_bridge.hpp"
+#include "state/particles.hpp"
+#include "state/history.hpp"
+#include "state/frame.hpp"
+
+namespace pontoon::model { struct Model; }
+
+namespace pontoon::sph {
+
+/// Per-part SPH parameters (dense part index).
+struct PartParams {
+  bool is_sph = false;
+  Real h0 = 0, hmin = 0.2, hmax = 2.0;  ///< hmin/hmax: absolute bounds HMIN*h0, HMAX*h0
+  Real spacing = 0;                      ///< largest nearest-neighbour distance of the part
+  Real rho0 = 0;                         ///< material RO
+  Real start = 0, death = 1e20;          ///< *SECTION_SPH START / DEATH
+  Real pc = -kInfinity, mu = 0;          ///< MAT_NULL PC, MU (no cutoff for other materials)
+  kernels::material::NullParams null;    ///< MAT_NULL parameters (pc = -inf if not MAT_NULL)
+  int kernel = 0;                        ///< SPHKERN
+  EosModel eos;
+};
+
+/// Smoothing length of a pair: max(h_i, h_j) (default; keeps a coarse particle's kernel
+/// resolved when it meets finer ones) or the mean (h_i + h_j) / 2.
+enum class PairH { Max, Mean };
+
+/// Tunables that are not LS-DYNA fields (documented in docs/sph.md).
+struct Options {
+  PairH pair_h = PairH::Max;
+  Real skin_fraction = 0.05;   ///< Verlet skin as a fraction of the largest support radius
+  int cell_divisions = 2;      ///< cells per support radius (2: 5^d cell stencil)
+};
+
+struct SymmetryPlane { Vec3 point = Vec3::Zero(), normal = Vec3::UnitZ(); };
+
+/// Statistics for tests and benchmarks.
+struct Stats {
+  std::int64_t rebuilds = 0;
+  std::int64_t wall_corrections = 0;  ///< particles found behind a symmetry plane and put back
+  std::int64_t deactivated = 0;
+  std::size_t ghosts = 0;
+  std::size_t neighbour_entries = 0;
+};
+
+class System {
+ public:
+  System(const model::Model& m, std::shared_ptr<state::ParticleSet> ps, Options opt = {});
+  ~System();
+
+  /// Initial h, masses, density (hydrostatic if requested), pressure. `g` is the body
+  /// acceleration at t = 0; `node_v` the nodal initial velocities (may be empty).
+  void initialize(const Vec3& g, const std::vector<Vec3>& node_v, Real time);
+  /// Activity changes by START, neighbour rebuild when the skin is used up, ghost refresh, f = 0.
+  void pre_step(Real time);
+  /// Density rate, force, energy rate of every active particle.
+  void interact();
+  /// Central-difference update: v += (f/m + g) dt_v, x += v dt_x, rho, e, h, p, c; deactivation.
+  void update(Real dt_v, Real dt_x, const Vec3& g, Real time);
+  /// min over active particles of h / (c + |v|); `id` gets the particle NID.
+  Real stable_dt(Id* id) const;
+
+  Real kinetic_energy() const;
+  Real internal_energy() const;
+  void part_energies(std::vector<Real>& internal, std::vector<Real>& kinetic) const;
+  void frame(state::Frame& fr) const;
+  void history(state::HistorySample& h) const;
+  std::string health() const;
+
+  const state::ParticleSet& particles() const { return *ps_; }
+  state::ParticleSet& particles() { return *ps_; }
+  const std::vector<PartParams>& parts() const { return parts_; }
+  const Stats& stats() const { return stats_; }
+  int dim() const { return dim_; }
+  /// Neighbour count of particle k (storage index) from the last list build.
+  int neighbour_count(std::size_t k) const;
+  /// Neighbour list of storage index k (storage indices; ghosts are >= size()).
+  std::vector<std::int32_t> neighbour_list(std::size_t k) const;
+  /// Forces a rebuild in the next pre_step.
+  void request_rebuild() { need_rebuild_ = true; }
+  /// Bytes held by the particle store, neighbour lists and search scratch.
+  std::size_t bytes() const;
+  Real alpha() const { return alpha_; }
+  Real beta() const { return beta_; }
+
+  struct Impl;  // neighbour structures
+
+ private:
+  template <int D> void rebuild();
+  template <int D> void interact_d();
+  template <int D, class K, bool Renorm> void interact_k();
+  template <int D> void density_d();
+  template <int D, class K> void density_k();
+  template <int D> void update_d(Real dt_v, Real dt_x, const Vec3& g, Real time);
+  void refresh_ghosts();
+  void make_ghosts(Real reach);
+  void hydrostatic_init(const Vec3& g);
+  void compute_initial_h();
+
+  const model::Model& m_;
+  std::shared_ptr<state::ParticleSet> ps_;
+  Options opt_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<PartParams> parts_;
+  std::vector<SymmetryPlane> planes_;
+  int dim_ = 3;
+  int kernel_ = 0;
+  Real kappa_ = 2;               ///< support radius / h
+  Real alpha_ = 0.06, beta_ = 1.5;  ///< Monaghan linear / quadratic coefficients (Q2 / Q1)
+  bool cont_apart_ = false;      ///< CONT = 1
+  bool renorm_ = false;          ///< FORM = 1
+  bool pair_max_ = true;         ///< pair h = max(h_i, h_j), else the mean
+  Real maxv_ = 1e15;
+  Index box_ = kInvalidIndex;
+  Real control_start_ = 0, control_death_ = 1e20;
+  bool need_rebuild_ = true;
+  Real skin_ = 0;                ///< absolute skin of the current lists
+  Real drift_ = 0;               ///< bound on the displacement since the last build
+  Real h_growth_ = 0;            ///< bound on the growth of any h since the last build
+  Real next_start_ = kInfinity;  ///< earliest START of a dormant part still to come
+  Vec3 g_ = Vec3::Zero();        ///< body acceleration of the last update
+  bool hydro_ghosts_ = false;    ///< IHYDRO: hydrostatic pressure offset on ghosts
+  Stats stats_;
+};
+
+}  // namespace pontoon::sph

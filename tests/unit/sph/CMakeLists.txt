@@ -1,0 +1,13 @@
+# SPH unit and verification tests (docs/sph.md). Tests named *Slow* carry the label slow.
+add_executable(test_sph
+  kernels_test.cpp
+  neighbours_test.cpp
+  determinism_test.cpp
+  still_water_test.cpp
+  symmetry_test.cpp
+  dam_break_test.cpp
+  deactivation_test.cpp
+)
+target_link_libraries(test_sph PRIVATE pontoon_sph GTest::gtest_main)
+gtest_discover_tests(test_sph TEST_FILTER "-*Slow*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_sph TEST_FILTER "*Slow*" TEST_PREFIX "slow." PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Helpers shared by the SPH tests: still-water columns and state snapshots.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "sph/testing.hpp"
+
+namespace pontoon::sph::test {
+
+/// Snapshot of the real particles in original (deck) order.
+struct Snapshot {
+  std::vector<Vec3> x, v;
+  std::vector<Real> rho, e, h;
+};
+inline Snapshot snapshot(const state::ParticleSet& P) {
+  Snapshot s;
+  s.x.resize(P.n); s.v.resize(P.n); s.rho.resize(P.n); s.e.resize(P.n); s.h.resize(P.n);
+  for (std::size_t k = 0; k < P.n; ++k) {
+    const auto o = static_cast<std::size_t>(P.orig[k]);
+    s.x[o] = P.x[k]; s.v[o] = P.v[k]; s.rho[o] = P.rho[k]; s.e[o] = P.e[k]; s.h[o] = P.h[k];
+  }
+  return s;
+}
+/// Same, keyed by NID - 1 (for decks written in a different order).
+inline Snapshot snapshot_by_id(const state::ParticleSet& P) {
+  Snapshot s;
+  s.x.resize(P.n); s.v.resize(P.n); s.rho.resize(P.n); s.e.resize(P.n); s.h.resize(P.n);
+  for (std::size_t k = 0; k < P.n; ++k) {
+    const auto o = static_cast<std::size_t>(P.id[k] - 1);
+    s.x[o] = P.x[k]; s.v[o] = P.v[k]; s.rho[o] = P.rho[k]; s.e[o] = P.e[k]; s.h[o] = P.h[k];
+  }
+  return s;
+}
+
+/// Bit-level equality of two snapshots.
+inline bool identical(const Snapshot& a, const Snapshot& b) {
+  if (a.x.size() != b.x.size()) return false;
+  for (std::size_t k = 0; k < a.x.size(); ++k)
+    if (a.x[k] != b.x[k] || a.v[k] != b.v[k] || a.rho[k] != b.rho[k] || a.e[k] != b.e[k] || a.h[k] != b.h[k]) return false;
+  return true;
+}
+
+/// A dam-break model: column nx x ny (x nz) of spacing dx at the left end of a tank `tank`
+/// long (x), with symmetry-plane walls: floor y = 0, x = 0, x = tank (3D: z = 0, z = nz dx).
+inline model::Model dam_break(int dim, Real dx, int nx, int ny, int nz, Real tank, sph::testing::FluidSpec f = {}, bool hydro = true) {
+  model::Model m;
+  m.sph_control.idim = dim;
+  m.sph_control.ihydro = hydro ? 1 : 0;
+  const Index part = sph::testing::add_fluid_part(m, 1, f);
+  sph::testing::add_block(m, part, dim, dx, Vec3::Zero(), nx, ny, nz);
+  sph::testing::add_plane(m, Vec3::Zero(), Vec3::UnitX());
+  sph::testing::add_plane(m, Vec3(tank, 0, 0), -Vec3::UnitX());
+  sph::testing::add_plane(m, Vec3::Zero(), Vec3::UnitY());
+  if (dim == 3) {
+    sph::testing::add_plane(m, Vec3::Zero(), Vec3::UnitZ());
+    sph::testing::add_plane(m, Vec3(0, 0, nz * dx), -Vec3::UnitZ());
+  }
+  return m;
+}
+
+}  // namespace pontoon::sph::test
