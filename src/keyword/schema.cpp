@@ -435,6 +435,12 @@ const KeywordSchema* SchemaRegistry::resolve(const std::string& written, std::ve
     if (us == std::string_view::npos || us == 0) break;
     end = us;
   }
+  // A trailing numeric suffix is part of some keyword names (*CASE_BEGIN_3,
+  // *AIRBAG_SIMPLE_PRESSURE_VOLUME_1): retry without it.
+  const std::size_t us = written.rfind('_');
+  if (us != std::string::npos && us + 1 < written.size() &&
+      written.find_first_not_of("0123456789", us + 1) == std::string::npos)
+    return resolve(written.substr(0, us), options);
   return nullptr;
 }
 

@@ -75,9 +75,11 @@ struct System::Impl {
   std::vector<std::int32_t> gsrc, gmap;  ///< ghost source (storage index) and mirror map
   std::vector<Mat3> map_r;
   std::vector<Vec3> map_t;
-  std::vector<std::vector<std::int32_t>> buf;  ///< per-thread neighbour storage
-  std::vector<std::uintptr_t> nb_ptr;   ///< address of each particle's list (in buf)
-  std::vector<std::int32_t> nb_cnt;
+  /// Neighbour lists of the active particles, concatenated in storage order: particle i's list is
+  /// nb[nb_begin[i] .. nb_begin[i+1]) (storage indices; ghosts >= n). Exact size, 4 bytes/entry.
+  std::vector<std::uint32_t> nb;
+  std::vector<std::uint32_t> nb_begin;
+  std::vector<std::vector<std::uint32_t>> buf;  ///< per-thread build buffers (threads > 0; freed)
   std::vector<std::uint64_t> scratch;
 
   std::uint64_t key_of(const Vec3& x, int dim) const {
@@ -369,7 +371,7 @@ void System::make_ghosts(Real reach) {
     I.gmap[gk] = map[from];
     I.key[na + gk] = items[gk].key;
   }
-  P.resize_storage(P.n + ng);
+  P.resize_storage(P.n + ng, P.n);
   stats_.ghosts = ng;
   refresh_ghosts();
 }
@@ -446,9 +448,10 @@ void System::rebuild() {
   I.ghost_cells.build(I.key.data() + na, ng);
   // 4. Neighbour lists (gather form: each particle lists all its neighbours, fixed order).
   const int nt = omp_get_max_threads();
-  if (static_cast<int>(I.buf.size()) < nt) I.buf.resize(static_cast<std::size_t>(nt));
-  I.nb_ptr.assign(na, 0);
-  I.nb_cnt.assign(na, 0);
+  // Thread 0 writes straight into nb (which keeps its capacity), the others into buffers that
+  // are appended in thread order: the static schedule gives thread t a contiguous cell range.
+  I.buf.resize(static_cast<std::size_t>(nt));
+  I.nb_begin.assign(na + 1, 0);
   std::vector<std::pair<std::int64_t, std::int64_t>> thread_range(I.buf.size(), {0, 0});
   const Real* X = P.x.data()->data();
   const Real* H = P.h.data();
@@ -462,7 +465,7 @@ void System::rebuild() {
 #pragma omp parallel
   {
     const int t = omp_get_thread_num();
-    auto& out = I.buf[static_cast<std::size_t>(t)];
+    auto& out = t == 0 ? I.nb : I.buf[static_cast<std::size_t>(t)];
     out.clear();
     std::pair<std::int32_t, std::int32_t> ranges[64];
 #pragma omp for schedule(static)
@@ -492,7 +495,7 @@ void System::rebuild() {
         const Real hi = H[ii];
         const std::int32_t pi = PART[ii];
         const auto off = out.size();
-        I.nb_ptr[ii] = off;
+        I.nb_begin[ii] = static_cast<std::uint32_t>(off);
         if (thread_range[static_cast<std::size_t>(t)].second == 0) thread_range[static_cast<std::size_t>(t)].first = i;
         thread_range[static_cast<std::size_t>(t)].second = i + 1;
         for (int r = 0; r < nr; ++r) {
@@ -502,29 +505,30 @@ void System::rebuild() {
             Real d2 = dx * dx + dy * dy;
             if constexpr (D == 3) { const Real dz = zi - X[3 * jj + 2]; d2 += dz * dz; }
             const Real rc = kappa_h * (pw_mean * (hi + H[jj]) + pw_max * std::max(hi, H[jj])) + skin;
-            if (d2 < rc * rc && j != i && (!apart || PART[jj] == pi)) out.push_back(j);
+            if (d2 < rc * rc && j != i && (!apart || PART[jj] == pi)) out.push_back(static_cast<std::uint32_t>(j));
           }
         }
-        I.nb_cnt[ii] = static_cast<std::int32_t>(out.size() - off);
       }
     }
   }
-  // Trim buffers that grew far beyond their use (first build), then fix the pointers.
-  std::size_t total = 0;
-  for (auto& b : I.buf) {
-    total += b.size();
-    if (b.capacity() > b.size() + b.size() / 4 + 4096) {
-      std::vector<std::int32_t> tmp;
-      tmp.reserve(b.size() + b.size() / 10);
-      tmp.assign(b.begin(), b.end());
-      b.swap(tmp);
-    }
+  // Append the other threads' lists in thread order and make the offsets global; trim nb where it
+  // grew beyond its use (first build) and free the build buffers.
+  std::size_t total = I.nb.size();
+  for (std::size_t t = 1; t < I.buf.size(); ++t) total += I.buf[t].size();
+  if (total >= std::size_t(0xffffffffu)) throw std::runtime_error("SPH: more than 2^32 neighbour-list entries");
+  if (I.nb.capacity() < total || I.nb.capacity() > total + total / 64 + 1024) {
+    std::vector<std::uint32_t> tmp;
+    tmp.reserve(total + total / 256);
+    tmp.assign(I.nb.begin(), I.nb.end());
+    I.nb.swap(tmp);
   }
-  for (std::size_t t = 0; t < I.buf.size(); ++t) {
-    const auto base = reinterpret_cast<std::uintptr_t>(I.buf[t].data());
-    for (auto k = thread_range[t].first; k < thread_range[t].second; ++k)
-      I.nb_ptr[static_cast<std::size_t>(k)] = base + I.nb_ptr[static_cast<std::size_t>(k)] * sizeof(std::int32_t);
+  for (std::size_t t = 1; t < I.buf.size(); ++t) {
+    const auto base = static_cast<std::uint32_t>(I.nb.size());
+    for (auto k = thread_range[t].first; k < thread_range[t].second; ++k) I.nb_begin[static_cast<std::size_t>(k)] += base;
+    I.nb.insert(I.nb.end(), I.buf[t].begin(), I.buf[t].end());
+    std::vector<std::uint32_t>().swap(I.buf[t]);
   }
+  I.nb_begin[na] = static_cast<std::uint32_t>(I.nb.size());
   // The cell index and keys are only needed while building.
   std::vector<std::uint64_t>().swap(I.key);
   I.real_cells = CellIndex{};
@@ -587,8 +591,8 @@ void System::interact_k() {
     const Real hi = H[ii], rhoi = RHO[ii], pi = PR[ii], ci = C[ii];
     const Real inv_rhoi = 1 / rhoi;
     Real de = 0, ax = 0, ay = 0, az = 0;
-    const auto* nb = reinterpret_cast<const std::int32_t*>(I.nb_ptr[ii]);
-    const std::int32_t cnt = I.nb_cnt[ii];
+    const std::uint32_t* nb = I.nb.data() + I.nb_begin[ii];
+    const auto cnt = static_cast<std::int32_t>(I.nb_begin[ii + 1] - I.nb_begin[ii]);
     // FORM = 1: renormalised gradient L_i grad W with L_i = [sum_j V_j (x_j - x_i) (x) grad_i W]^-1,
     // exact for linear fields; L_i is applied to the particle's summed force. Where the support
     // is badly truncated (det < 0.5, free surface) the plain gradient is kept.
@@ -678,8 +682,8 @@ void System::density_k() {
     const Real hi = H[ii];
     const Real pri = PR[ii] / (RHO[ii] * RHO[ii]);
     Real drho = 0, de = 0;
-    const auto* nb = reinterpret_cast<const std::int32_t*>(I.nb_ptr[ii]);
-    const std::int32_t cnt = I.nb_cnt[ii];
+    const std::uint32_t* nb = I.nb.data() + I.nb_begin[ii];
+    const auto cnt = static_cast<std::int32_t>(I.nb_begin[ii + 1] - I.nb_begin[ii]);
     for (std::int32_t k = 0; k < cnt; ++k) {
       const auto j = static_cast<std::size_t>(nb[k]);
       const Real dx = xi - X[3 * j], dy = yi - X[3 * j + 1];
@@ -915,16 +919,16 @@ std::string System::health() const {
 }
 
 int System::neighbour_count(std::size_t k) const {
-  return k < impl_->nb_cnt.size() ? impl_->nb_cnt[k] : 0;
+  return k + 1 < impl_->nb_begin.size() ? static_cast<int>(impl_->nb_begin[k + 1] - impl_->nb_begin[k]) : 0;
 }
 
 std::vector<std::int32_t> System::neighbour_list(std::size_t k) const {
-  if (k >= impl_->nb_cnt.size()) return {};
+  if (k + 1 >= impl_->nb_begin.size()) return {};
   // Only those within the true support (the stored list includes the skin).
   const auto& P = *ps_;
   std::vector<std::int32_t> out;
-  for (std::int32_t a = 0; a < impl_->nb_cnt[k]; ++a) {
-    const auto j = static_cast<std::size_t>(reinterpret_cast<const std::int32_t*>(impl_->nb_ptr[k])[a]);
+  for (auto a = impl_->nb_begin[k]; a < impl_->nb_begin[k + 1]; ++a) {
+    const auto j = static_cast<std::size_t>(impl_->nb[a]);
     const Real rs = kappa_ * (pair_max_ ? std::max(P.h[k], P.h[j]) : 0.5 * (P.h[k] + P.h[j]));
     if ((P.x[k] - P.x[j]).squaredNorm() < rs * rs) out.push_back(static_cast<std::int32_t>(j));
   }
@@ -934,8 +938,8 @@ std::vector<std::int32_t> System::neighbour_list(std::size_t k) const {
 std::size_t System::bytes() const {
   const auto& I = *impl_;
   std::size_t b = ps_->bytes();
-  for (const auto& v : I.buf) b += v.capacity() * sizeof(std::int32_t);
-  b += I.nb_ptr.capacity() * sizeof(std::uintptr_t) + I.nb_cnt.capacity() * 4 + I.key.capacity() * 8;
+  for (const auto& v : I.buf) b += v.capacity() * sizeof(std::uint32_t);
+  b += I.nb.capacity() * sizeof(std::uint32_t) + I.nb_begin.capacity() * 4 + I.key.capacity() * 8;
   b += I.real_cells.bytes() + I.ghost_cells.bytes() + I.gsrc.capacity() * 4 + I.gmap.capacity() * 4;
   return b;
 }

@@ -73,10 +73,24 @@ struct SolidElementSummary {
   Real pressure = 0;
 };
 
+/// Bits of HistorySample::due: which history files are due at this sample (each *DATABASE_*
+/// file has its own interval). Writers append a record to a file only when its bit is set.
+enum HistoryFile : std::uint32_t {
+  kGlstat = 1u << 0,
+  kMatsum = 1u << 1,
+  kRbdout = 1u << 2,
+  kNodout = 1u << 3,
+  kRcforc = 1u << 4,
+  kSphout = 1u << 5,
+  kElout = 1u << 6,
+};
+
 /// Everything that one history output time carries.
 struct HistorySample {
   Real time = 0;
   std::int64_t cycle = 0;
+  std::uint32_t due = 0;  ///< HistoryFile bits
+  bool is_due(HistoryFile f) const { return (due & f) != 0; }
   GlobalSummary global;
   std::vector<PartSummary> parts;
   std::vector<RigidBodySummary> rigid_bodies;

@@ -9,6 +9,15 @@
 
 namespace pontoon::state {
 
+/// Bits of NodeState::flags.
+enum NodeFlag : std::uint8_t {
+  /// The node moves with a rigid body: its velocity is set by the rigid stage, and its mass and
+  /// kinetic energy are counted by that stage (the engine skips it in nodal sums).
+  kNodeRigid = 1u << 0,
+  /// The node carries mass from at least one deformable element or particle.
+  kNodeHasMass = 1u << 1,
+};
+
 /// Nodal fields, dense node index as in model::Nodes. Velocities are at the half step
 /// t^{n-1/2} between cycles (central differences), positions and accelerations at t^n.
 struct NodeState {
@@ -18,6 +27,8 @@ struct NodeState {
   std::vector<Vec3> a;    ///< acceleration
   std::vector<Vec3> f;    ///< force accumulator of the current cycle (zeroed by the engine)
   std::vector<Real> mass; ///< lumped translational mass
+  /// Per-node flags (NodeFlag bits). Sized with the other arrays; 0 for a free node.
+  std::vector<std::uint8_t> flags;
   std::size_t size() const { return x.size(); }
 };
 

@@ -14,6 +14,7 @@
 ///                        refreshed by the SPH stages each cycle; others must only read them.
 /// Code outside src/sph (contact) loops over [0, size()) and may add forces to `f` during the
 /// ContactForce phase; the SPH update stage turns f/mass + body acceleration into motion.
+/// The accumulators f, drho, de hold the n real particles only (ghosts need none).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -35,15 +36,15 @@ struct ParticleSet {
   // ---- kinematics (Vec3 also in 2D: z components stay 0) --------------------------------------
   std::vector<Vec3> x;      ///< position at t^n
   std::vector<Vec3> v;      ///< velocity at t^{n-1/2} (central differences, as nodes)
-  std::vector<Vec3> f;      ///< force accumulator of the current cycle (SPH + contact)
+  std::vector<Vec3> f;      ///< force accumulator of the current cycle (SPH + contact); reals only
   // ---- per-particle scalars -------------------------------------------------------------------
   std::vector<Real> mass;   ///< mass (per unit thickness in 2D, IDIM = 2)
   std::vector<Real> rho;    ///< density
-  std::vector<Real> drho;   ///< density rate of the current cycle (eq. 3.34)
+  std::vector<Real> drho;   ///< density rate of the current cycle (eq. 3.34); reals only
   std::vector<Real> p;      ///< pressure (from the part's EOS, after the PC cutoff)
   std::vector<Real> c;      ///< sound speed
   std::vector<Real> e;      ///< specific internal energy (per unit mass)
-  std::vector<Real> de;     ///< specific internal energy rate (eq. 3.36)
+  std::vector<Real> de;     ///< specific internal energy rate (eq. 3.36); reals only
   std::vector<Real> h;      ///< smoothing length (LS-DYNA convention: cubic support 2h)
   std::vector<std::int32_t> part;   ///< dense part index (model::Model::parts)
   std::vector<std::uint8_t> active; ///< ParticleActivity
@@ -61,20 +62,25 @@ struct ParticleSet {
   /// Real + ghost entries.
   std::size_t storage_size() const { return x.size(); }
 
-  /// Resizes every array to `count` entries (real + ghosts). New entries are zero.
-  void resize_storage(std::size_t count) {
-    if (count > x.capacity()) reserve_storage(count + count / 32);
-    x.resize(count, Vec3::Zero()); v.resize(count, Vec3::Zero()); f.resize(count, Vec3::Zero());
-    mass.resize(count, 0); rho.resize(count, 0); drho.resize(count, 0); p.resize(count, 0);
-    c.resize(count, 0); e.resize(count, 0); de.resize(count, 0); h.resize(count, 0);
+  /// Resizes every array to `count` entries (real + ghosts). New entries are zero. The
+  /// accumulators `f`, `drho`, `de` are only meaningful for real particles: with `reals` given
+  /// they get `reals` entries (ghosts need none; saves 40 bytes per ghost).
+  void resize_storage(std::size_t count) { resize_storage(count, count); }
+  void resize_storage(std::size_t count, std::size_t reals) {
+    if (count > x.capacity()) reserve_storage(count + count / 128);
+    x.resize(count, Vec3::Zero()); v.resize(count, Vec3::Zero());
+    mass.resize(count, 0); rho.resize(count, 0); p.resize(count, 0);
+    c.resize(count, 0); e.resize(count, 0); h.resize(count, 0);
     part.resize(count, 0); active.resize(count, kParticleInactive);
     orig.resize(count, 0); id.resize(count, 0);
+    if (reals > f.capacity()) { f.reserve(reals); drho.reserve(reals); de.reserve(reals); }
+    f.resize(reals, Vec3::Zero()); drho.resize(reals, 0); de.resize(reals, 0);
   }
 
   /// Reserves every array (no geometric over-allocation when ghosts are added).
   void reserve_storage(std::size_t count) {
-    x.reserve(count); v.reserve(count); f.reserve(count); mass.reserve(count); rho.reserve(count);
-    drho.reserve(count); p.reserve(count); c.reserve(count); e.reserve(count); de.reserve(count);
+    x.reserve(count); v.reserve(count); mass.reserve(count); rho.reserve(count);
+    p.reserve(count); c.reserve(count); e.reserve(count);
     h.reserve(count); part.reserve(count); active.reserve(count); orig.reserve(count); id.reserve(count);
   }
 

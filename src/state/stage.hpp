@@ -22,7 +22,7 @@ namespace pontoon::state {
 /// Cycle phases in execution order.
 enum class Phase { PreStep, InternalForce, ContactForce, ExternalForce, RigidBody, Constraint, Update, PostStep };
 
-/// A stable time-step bound and who sets it.
+/// A stable time-step bound and who sets it (`kind` must point at static storage).
 struct DtBound {
   Real dt = kInfinity;
   Id id = 0;              ///< element / particle / part ID
@@ -36,6 +36,10 @@ struct StepContext {
   Real time = 0;       ///< t^n
   Real dt = 0;         ///< Δt^{n+1/2} (the step being taken)
   Real dt_prev = 0;    ///< Δt^{n-1/2}
+  /// Step of the velocity update v^{n+1/2} = v^{n-1/2} + h a^n, h = (Δt^{n-1/2} + Δt^{n+1/2})/2
+  /// (LS-DYNA's central difference with variable steps; h = Δt/2 on the first cycle). Set, like
+  /// `dt`, from the RigidBody phase on; stages that prescribe velocities set a = Δv / h.
+  Real dt_velocity = 0;
   std::int64_t cycle = 0;
   State* state = nullptr;
 };
@@ -44,6 +48,11 @@ struct StepContext {
 struct EnergyTally {
   Real internal = 0, hourglass = 0, sliding = 0, external_work = 0, damping = 0;
   Real eroded_internal = 0, eroded_kinetic = 0;
+  /// Kinetic energy, momentum and mass a stage owns outside the free nodes (rigid bodies,
+  /// SPH particles). Nodes flagged kNodeRigid are not counted by the engine.
+  Real kinetic = 0;
+  Vec3 momentum = Vec3::Zero();
+  Real mass = 0;
   /// Per-part internal / hourglass energy; indexed by dense part index (sized by the engine).
   std::vector<Real>* part_internal = nullptr;
   std::vector<Real>* part_hourglass = nullptr;
@@ -63,6 +72,9 @@ class Stage {
   virtual DtBound stable_dt(const StepContext& ctx) const { return {}; }
   virtual void tally_energy(EnergyTally& e) const {}
   virtual void contribute_frame(Frame& frame) const {}
+  /// Add to a history sample. `h.parts` is pre-sized by the engine to model.parts (IDs set,
+  /// internal/hourglass filled from tally_energy); stages add kinetic energy, mass, momentum of
+  /// their parts there by dense part index. `h.due` says which files are being written.
   virtual void contribute_history(HistorySample& h) const {}
   /// Non-empty: the run must stop (negative volume, NaN, ...). Message names element/part/cycle.
   virtual std::string health_check(const StepContext& ctx) const { return {}; }

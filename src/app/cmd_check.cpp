@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief `pontoon check DECK [--json] [--strict]`: read and build, print a summary and every
+/// diagnostic. Exit 0 when the model is valid, 2 otherwise.
+#include <fmt/format.h>
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/common.hpp"
+#include "model/builder.hpp"
+
+namespace pontoon::app {
+namespace {
+
+const char* kind_word(int k) {
+  switch (k) {
+    case 1: return "solid";
+    case 2: return "shell";
+    case 3: return "sph";
+  }
+  return "none";
+}
+
+nlohmann::json diag_json(const Diagnostic& d) {
+  return {{"file", d.loc.file}, {"line", d.loc.line}, {"keyword", d.keyword}, {"field", d.field}, {"message", d.message}};
+}
+
+std::string physics_list(const model::Physics& p) {
+  std::string s;
+  auto add = [&](bool on, const char* name) {
+    if (!on) return;
+    if (!s.empty()) s += ", ";
+    s += name;
+  };
+  add(p.sph, "SPH");
+  add(p.solids, "solids");
+  add(p.shells, "shells");
+  add(p.rigid, "rigid bodies");
+  add(p.contact, "contact");
+  add(p.composites, "composites");
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+int cmd_check(int argc, char** argv) {
+  bool json = false, strict = false;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--json")) json = true;
+    else if (!std::strcmp(argv[k], "--strict")) strict = true;
+    else if (argv[k][0] == '-') {
+      std::fprintf(stderr, "check: unknown option %s\nusage: pontoon check DECK [--json] [--strict]\n", argv[k]);
+      return 2;
+    }
+  }
+  std::string path;
+  if (!one_deck(argc, argv, "pontoon check DECK [--json] [--strict]", path)) return 2;
+
+  Diagnostics diag;
+  keyword::Deck deck = load_deck(path, diag, strict);
+  model::Model m = model::build_model(deck, diag);
+  if (strict) diag.promote_warnings();
+  const bool ok = !diag.has_errors();
+
+  if (json) {
+    nlohmann::json j;
+    j["ok"] = ok;
+    j["file"] = path;
+    j["title"] = m.title;
+    j["errors"] = nlohmann::json::array();
+    j["warnings"] = nlohmann::json::array();
+    for (const auto& d : diag.items()) (d.severity == Severity::Error ? j["errors"] : j["warnings"]).push_back(diag_json(d));
+    j["counts"] = {{"nodes", m.nodes.size()},       {"solids", m.solids.size()},
+                   {"shells", m.shells.size()},     {"sph_particles", m.sph.size()},
+                   {"parts", m.parts.size()},       {"sections", m.section_index.size()},
+                   {"materials", m.materials.size()}, {"eos", m.eos.size()},
+                   {"curves", m.curves.size()},     {"contacts", m.contacts.size()},
+                   {"node_sets", m.node_sets.size()}, {"part_sets", m.part_sets.size()}};
+    j["parts"] = nlohmann::json::array();
+    for (const auto& p : m.parts) {
+      nlohmann::json jp = {{"id", p.id}, {"title", p.title}, {"elements", kind_word(p.element_kind)}, {"composite", p.composite}};
+      jp["section"] = p.section >= 0 ? nlohmann::json{{"id", m.sections[p.section].id}, {"kind", model::section_keyword(m.sections[p.section])}}
+                                     : nlohmann::json(nullptr);
+      jp["material"] = p.material >= 0 ? nlohmann::json{{"id", m.materials[p.material].id}, {"kind", model::material_keyword(m.materials[p.material].kind)}}
+                                       : nlohmann::json(nullptr);
+      jp["eos"] = p.eos >= 0 ? nlohmann::json{{"id", m.eos[p.eos].id}, {"kind", model::eos_keyword(m.eos[p.eos].kind)}}
+                             : nlohmann::json(nullptr);
+      j["parts"].push_back(std::move(jp));
+    }
+    j["end_time"] = m.termination.endtim;
+    const auto& ph = m.physics;
+    j["physics"] = {{"sph", ph.sph}, {"solids", ph.solids}, {"shells", ph.shells},
+                    {"rigid", ph.rigid}, {"contact", ph.contact}, {"composites", ph.composites}};
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    return ok ? 0 : 2;
+  }
+
+  std::string out;
+  out += fmt::format("{}\n", path);
+  if (!m.title.empty()) out += fmt::format("  title: {}\n", m.title);
+  out += fmt::format("  nodes: {}   solids: {}   shells: {}   SPH particles: {}   parts: {}\n", m.nodes.size(),
+                     m.solids.size(), m.shells.size(), m.sph.size(), m.parts.size());
+  for (const auto& p : m.parts) {
+    out += fmt::format("  part {}{}{}:", p.id, p.title.empty() ? "" : " ", p.title.empty() ? "" : "\"" + p.title + "\"");
+    if (p.section >= 0) {
+      const auto& s = m.sections[p.section];
+      out += s.id < 0 ? fmt::format(" section *PART_COMPOSITE ({} plies)", p.plies.size())
+                      : fmt::format(" section {} {}", s.id, model::section_keyword(s));
+    } else {
+      out += " section -";
+    }
+    out += p.material >= 0 ? fmt::format(", material {} {}", m.materials[p.material].id, model::material_keyword(m.materials[p.material].kind))
+                           : std::string(", material -");
+    out += p.eos >= 0 ? fmt::format(", EOS {} {}", m.eos[p.eos].id, model::eos_keyword(m.eos[p.eos].kind)) : std::string(", no EOS");
+    out += fmt::format(" [{}]\n", p.element_kind ? kind_word(p.element_kind) : "no elements");
+  }
+  out += fmt::format("  end time: {}\n", m.termination.given ? fmt::format("{}", m.termination.endtim) : std::string("(not given)"));
+  out += fmt::format("  physics: {}\n", physics_list(m.physics));
+  std::fputs(out.c_str(), stdout);
+  std::printf("%zu warning(s), %zu error(s)\n", diag.warning_count(), diag.error_count());
+  for (const auto& d : diag.items())
+    if (d.severity == Severity::Warning) std::printf("%s\n", d.to_string().c_str());
+  for (const auto& d : diag.items())
+    if (d.severity == Severity::Error) std::printf("error: %s\n", d.to_string().c_str());
+  std::printf("%s\n", ok ? "OK: the model is valid" : "FAILED: the deck has errors");
+  return ok ? 0 : 2;
+}
+
+}  // namespace pontoon::app

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief `pontoon run DECK [-o DIR] [--threads N]` and LS-DYNA's `pontoon i=DECK ncpu=N`.
+///
+/// Reads the deck, builds and validates the model, schedules the stages the deck needs, runs the
+/// explicit loop with progress on the terminal and writes the output into DIR (default: the
+/// current directory). SIGINT/SIGTERM finish the current cycle, write a final state and close
+/// every file. Exit status: 0 normal termination, 1 error termination, 2 bad input or usage.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "app/commands.hpp"
+#include "app/register_all.hpp"
+#include "core/diagnostics.hpp"
+#include "engine/output_sink.hpp"
+#include "engine/simulation.hpp"
+#include "keyword/deck.hpp"
+#include "keyword/schema.hpp"
+#include "model/builder.hpp"
+#include "model/model.hpp"
+#if __has_include("io/output.hpp")
+#include "io/output.hpp"
+#define PONTOON_HAVE_IO_SINK 1
+#endif
+
+namespace pontoon::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+void usage(std::FILE* out) {
+  fmt::print(out,
+             "usage: pontoon run DECK [-o DIR] [--threads N]\n"
+             "       pontoon i=DECK [ncpu=N] [o=DIR]\n"
+             "Runs an explicit analysis; output goes to DIR (default: the current directory).\n");
+}
+
+struct RunArgs {
+  std::string deck;
+  std::string out_dir = ".";
+  int threads = 0;
+  double progress_s = 2.0;
+  bool help = false;
+  std::string error;
+};
+
+RunArgs parse(int argc, char** argv) {
+  RunArgs a;
+  for (int i = 0; i < argc; ++i) {
+    std::string_view s = argv[i];
+    if (i == 0 && (s == "run" || s.find("pontoon") != std::string_view::npos)) continue;
+    if (s == "run" && a.deck.empty()) continue;
+    auto value = [&](std::string_view opt) -> std::string {
+      if (i + 1 >= argc) {
+        a.error = fmt::format("{} needs a value", opt);
+        return {};
+      }
+      return argv[++i];
+    };
+    if (s == "-h" || s == "--help") a.help = true;
+    else if (s == "-o" || s == "--output") a.out_dir = value(s);
+    else if (s == "--threads" || s == "-t") {
+      const std::string v = value(s);
+      if (!v.empty()) a.threads = std::atoi(v.c_str());
+    } else if (s.rfind("--threads=", 0) == 0) a.threads = std::atoi(std::string(s.substr(10)).c_str());
+    else if (s == "--progress") {
+      const std::string v = value(s);
+      if (!v.empty()) a.progress_s = std::atof(v.c_str());
+    } else if (s == "--quiet") a.progress_s = 0;
+    else if (s.rfind("i=", 0) == 0 || s.rfind("I=", 0) == 0) a.deck = std::string(s.substr(2));
+    else if (s.rfind("ncpu=", 0) == 0 || s.rfind("NCPU=", 0) == 0) a.threads = std::abs(std::atoi(std::string(s.substr(5)).c_str()));
+    else if (s.rfind("o=", 0) == 0 || s.rfind("O=", 0) == 0) a.out_dir = std::string(s.substr(2));
+    else if (!s.empty() && s[0] == '-') a.error = fmt::format("unknown option '{}'", s);
+    else if (a.deck.empty()) a.deck = std::string(s);
+    else a.error = fmt::format("unexpected argument '{}'", s);
+  }
+  if (a.deck.empty() && !a.help && a.error.empty()) a.error = "no input deck given";
+  return a;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv) {
+  RunArgs args = parse(argc, argv);
+  if (args.help) {
+    usage(stdout);
+    return 0;
+  }
+  if (!args.error.empty()) {
+    fmt::print(stderr, "pontoon run: {}\n", args.error);
+    usage(stderr);
+    return 2;
+  }
+  if (args.threads > 0) omp_set_num_threads(args.threads);
+
+  Diagnostics diag;
+  const keyword::Deck deck = keyword::read_deck(args.deck, keyword::SchemaRegistry::builtin(), diag);
+  model::Model model;
+  if (!diag.has_errors()) model = model::build_model(deck, diag);
+  for (const auto& d : diag.items()) fmt::print(stderr, "{}\n", d.to_string());
+  if (diag.has_errors()) {
+    fmt::print(stderr, "pontoon run: {} error(s) in {}; not running\n", diag.error_count(), args.deck);
+    return 2;
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(args.out_dir, ec);
+  if (ec) {
+    fmt::print(stderr, "pontoon run: cannot create output directory '{}': {}\n", args.out_dir, ec.message());
+    return 2;
+  }
+
+  state::StageRegistry registry;
+  app::register_all(registry);
+  std::unique_ptr<engine::Simulation> sim;
+  try {
+    sim = std::make_unique<engine::Simulation>(model, registry);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pontoon run: setting up the analysis failed: {}\n", e.what());
+    return 1;
+  }
+  const int threads = args.threads > 0 ? args.threads : omp_get_max_threads();
+  fmt::print("pontoon run: {} ({} nodes, {} solids, {} shells, {} SPH particles), {} thread(s)\n", args.deck,
+             model.nodes.size(), model.solids.size(), model.shells.size(), model.sph.size(), threads);
+  fmt::print("{}", sim->schedule().describe());
+  std::fflush(stdout);
+
+  std::unique_ptr<engine::OutputSink> sink;
+#ifdef PONTOON_HAVE_IO_SINK
+  try {
+    sink = io::make_output_sink(model, args.out_dir, "");
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pontoon run: cannot open output in '{}': {}\n", args.out_dir, e.what());
+    return 1;
+  }
+#else
+  sink = std::make_unique<engine::NullSink>();
+  fmt::print("pontoon run: this build has no output writers; nothing is written\n");
+#endif
+
+#ifdef PONTOON_HAVE_IO_SINK
+  io::D3hsp* log = io::d3hsp_of(*sink);
+  if (log) {
+    std::vector<std::string> names;
+    for (int p = 0; p < engine::Schedule::kPhaseCount; ++p)
+      for (const state::Stage* st : sim->schedule().phase(static_cast<state::Phase>(p)))
+        names.push_back(fmt::format("{} ({})", st->name(), engine::phase_name(static_cast<state::Phase>(p))));
+    log->active_stages(names);
+    for (const auto& d : diag.items())
+      if (d.severity == Severity::Warning) log->warning(d.to_string());
+  }
+#endif
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  engine::RunOptions opt;
+  opt.progress_interval_s = args.progress_s;
+  opt.log = stdout;
+  opt.stop = &g_stop;
+  engine::RunResult r;
+  try {
+    r = sim->run(*sink, opt);
+  } catch (const std::exception& e) {
+    sink->close();
+    fmt::print(stderr, "pontoon run: error termination: {}\n", e.what());
+    return 1;
+  }
+#ifdef PONTOON_HAVE_IO_SINK
+  if (log) {
+    log->timing(sim->timing());
+    if (r.error()) log->error_termination(fmt::format("{}: {}", engine::termination_name(r.reason), r.message));
+    else log->normal_termination(r.cycles, r.time);
+  }
+#endif
+  sink->close();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  const auto& g = sim->global();
+  fmt::print("{} at cycle {} (t = {:.6e}) after {:.2f} s\n", engine::termination_name(r.reason), r.cycles, r.time, r.wall_s);
+  if (!r.message.empty()) fmt::print("{}\n", r.message);
+  {
+    std::string line = "timing:";
+    for (const auto& [what, sec] : sim->timing()) line += fmt::format("  {} {:.3f} s", what, sec);
+    fmt::print("{}\n", line);
+  }
+  fmt::print("energies: kinetic {:.6e}  internal {:.6e}  hourglass {:.6e}  external work {:.6e}  ratio {:.6f}\n",
+             g.kinetic, g.internal, g.hourglass, g.external_work, g.energy_ratio);
+  if (r.error()) {
+    fmt::print(stderr, "pontoon run: {}: {}\n", engine::termination_name(r.reason), r.message);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace pontoon::app

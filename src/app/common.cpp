@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Shared helpers of the sub-commands.
+#include "app/common.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "keyword/schema.hpp"
+
+namespace pontoon::app {
+
+keyword::Deck load_deck(const std::string& path, Diagnostics& diag, bool strict) {
+  const keyword::SchemaRegistry& schemas = keyword::SchemaRegistry::builtin();
+  keyword::ReadOptions opts;
+  opts.strict = strict;
+  return keyword::read_deck(path, schemas, diag, opts);
+}
+
+void print_diagnostics(const Diagnostics& diag, std::FILE* out) {
+  for (const auto& d : diag.items()) {
+    std::fprintf(out, "%s\n", d.to_string().c_str());
+  }
+}
+
+namespace {
+
+/// Length of the valid UTF-8 sequence starting at s[i], or 0.
+std::size_t utf8_len(std::string_view s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  return n;
+}
+
+}  // namespace
+
+void json_string(std::string& out, std::string_view s) {
+  out += '"';
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '"') out += "\\\"", ++i;
+    else if (c == '\\') out += "\\\\", ++i;
+    else if (c == '\n') out += "\\n", ++i;
+    else if (c == '\r') out += "\\r", ++i;
+    else if (c == '\t') out += "\\t", ++i;
+    else if (c < 0x20 || c == 0x7F) out += fmt::format("\\u{:04x}", c), ++i;
+    else if (c < 0x80) out += static_cast<char>(c), ++i;
+    else if (std::size_t n = utf8_len(s, i)) out.append(s.substr(i, n)), i += n;
+    else out += fmt::format("\\u{:04x}", c), ++i;
+  }
+  out += '"';
+}
+
+void json_real(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  std::string t = fmt::format("{}", v);
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  out += t;
+}
+
+bool one_deck(int argc, char** argv, const char* usage, std::string& deck) {
+  deck.clear();
+  for (int k = 1; k < argc; ++k) {
+    std::string a = argv[k];
+    if (!a.empty() && a[0] == '-') continue;
+    if (!deck.empty()) {
+      std::fprintf(stderr, "%s: more than one deck given\nusage: %s\n", argv[0], usage);
+      return false;
+    }
+    deck = a;
+  }
+  if (deck.empty()) {
+    std::fprintf(stderr, "%s: no deck given\nusage: %s\n", argv[0], usage);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace pontoon::app

@@ -1,0 +1,7 @@
+add_library(pontoon_engine STATIC
+  schedule.cpp
+  simulation.cpp
+  initial_conditions.cpp
+)
+target_link_libraries(pontoon_engine PUBLIC pontoon_core pontoon_state PRIVATE pontoon_model OpenMP::OpenMP_CXX)
+pontoon_set_warnings(pontoon_engine)

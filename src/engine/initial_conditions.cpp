@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief *INITIAL_VELOCITY, *INITIAL_VELOCITY_GENERATION, *INITIAL_VELOCITY_NODE.
+#include "engine/initial_conditions.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+#include "model/model.hpp"
+
+namespace pontoon::engine {
+
+void init_nodes(const model::Model& m, state::NodeState& n) {
+  const std::size_t nn = m.nodes.size();
+  n.x0 = m.nodes.x;
+  n.x = m.nodes.x;
+  n.v.assign(nn, Vec3::Zero());
+  n.a.assign(nn, Vec3::Zero());
+  n.f.assign(nn, Vec3::Zero());
+  n.mass.assign(nn, 0.0);
+  n.flags.assign(nn, 0);
+}
+
+std::vector<Index> part_nodes(const model::Model& m, Index part) {
+  std::vector<Index> out;
+  for (std::size_t e = 0; e < m.solids.size(); ++e)
+    if (m.solids.part[e] == part) out.insert(out.end(), m.solids.nodes[e].begin(), m.solids.nodes[e].end());
+  for (std::size_t e = 0; e < m.shells.size(); ++e)
+    if (m.shells.part[e] == part) out.insert(out.end(), m.shells.nodes[e].begin(), m.shells.nodes[e].end());
+  for (std::size_t e = 0; e < m.sph.size(); ++e)
+    if (m.sph.part[e] == part) out.push_back(m.sph.node[e]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (!out.empty() && out.front() < 0) out.erase(out.begin(), std::upper_bound(out.begin(), out.end(), Index{-1}));
+  return out;
+}
+
+void apply_initial_velocities(const model::Model& m, state::NodeState& n) {
+  const std::size_t nn = n.size();
+  for (const auto& iv : m.initial_velocities) {
+    std::vector<std::uint8_t> excluded(nn, 0);
+    if (iv.exclude_set >= 0)
+      for (Index i : m.node_sets[iv.exclude_set].nodes) excluded[i] = 1;
+    if (iv.node_set < 0) {
+      for (std::size_t i = 0; i < nn; ++i)
+        if (!excluded[i]) n.v[i] = iv.v;
+    } else {
+      for (Index i : m.node_sets[iv.node_set].nodes)
+        if (!excluded[i]) n.v[i] = iv.v;
+    }
+  }
+  for (const auto& g : m.initial_velocity_generations) {
+    std::vector<Index> nodes;
+    if (g.target < 0) {
+      nodes.resize(nn);
+      for (std::size_t i = 0; i < nn; ++i) nodes[i] = static_cast<Index>(i);
+    } else if (g.is_part_set) {
+      for (Index p : m.part_sets[g.target].parts) {
+        auto pn = part_nodes(m, p);
+        nodes.insert(nodes.end(), pn.begin(), pn.end());
+      }
+    } else {
+      nodes = part_nodes(m, g.target);
+    }
+    Vec3 axis = g.axis;
+    const Real len = axis.norm();
+    if (len > 0) axis /= len;
+    for (Index i : nodes) {
+      Vec3 v = g.v;
+      if (g.omega != 0 && len > 0) v += g.omega * axis.cross(n.x0[i] - g.center);
+      n.v[i] = v;
+    }
+  }
+  for (const auto& nv : m.initial_node_velocities)
+    if (nv.node >= 0) n.v[nv.node] = nv.v;
+}
+
+}  // namespace pontoon::engine

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The interface through which the engine hands output states and history samples to io/.
+///
+/// The engine decides *when* (from the *DATABASE_* intervals) and builds the data; a sink decides
+/// *how* it is written. io/ implements the real sink; NullSink discards everything.
+#pragma once
+#include "state/frame.hpp"
+#include "state/history.hpp"
+
+namespace pontoon::engine {
+
+class OutputSink {
+ public:
+  virtual ~OutputSink() = default;
+  /// One d3plot-like state (at t = 0, every *DATABASE_BINARY_D3PLOT DT, and the final state).
+  virtual void write_frame(const state::Frame& frame) = 0;
+  /// One history sample; `sample.due` says which files (glstat, matsum, ...) take a record.
+  virtual void write_history(const state::HistorySample& sample) = 0;
+  /// Flush and close every file. Called once, also after an error termination or a signal.
+  virtual void close() = 0;
+};
+
+/// Discards all output (tests, or builds without io/).
+class NullSink final : public OutputSink {
+ public:
+  void write_frame(const state::Frame&) override {}
+  void write_history(const state::HistorySample&) override {}
+  void close() override {}
+};
+
+}  // namespace pontoon::engine

@@ -1,0 +1,410 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The cycle: stages by phase, time step, central-difference update, energy, output,
+/// termination and numerical safety checks.
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "engine/initial_conditions.hpp"
+#include "model/model.hpp"
+
+namespace pontoon::engine {
+
+namespace {
+
+constexpr std::size_t kNodeBlock = 2048;
+constexpr std::int64_t kParallelMin = 8192;  ///< smaller loops run on one thread (no fork cost)
+
+bool finite3(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+}  // namespace
+
+std::string_view termination_name(Termination t) {
+  switch (t) {
+    case Termination::Running: return "running";
+    case Termination::EndTime: return "normal termination: ENDTIM reached";
+    case Termination::EndCycle: return "normal termination: ENDCYC reached";
+    case Termination::Interrupted: return "terminated by signal (final state written)";
+    case Termination::DtMin: return "error termination: time step below DTMIN";
+    case Termination::NotFinite: return "error termination: NaN or infinite value";
+    case Termination::StageError: return "error termination";
+    case Termination::EnergyRatio: return "error termination: energy ratio out of bounds";
+  }
+  return "?";
+}
+
+Simulation::Simulation(const model::Model& m, const state::StageRegistry& registry) : model_(m) {
+  init_nodes(m, state_.nodes);
+  apply_initial_velocities(m, state_.nodes);
+  schedule_ = Schedule::build(m, registry, state_);
+  f_int_.assign(state_.nodes.size(), Vec3::Zero());
+  f_ext_prev_.assign(state_.nodes.size(), Vec3::Zero());
+  const std::size_t nblocks = (state_.nodes.size() + kNodeBlock - 1) / kNodeBlock;
+  block_sums_.assign(nblocks * 2, 0.0);
+  block_vec_.assign(nblocks, Vec3::Zero());
+  part_internal_.assign(m.parts.size(), 0.0);
+  part_hourglass_.assign(m.parts.size(), 0.0);
+  const auto& o = m.output;
+  const std::pair<state::HistoryFile, const model::DatabaseRequest*> reqs[] = {
+      {state::kGlstat, &o.glstat}, {state::kMatsum, &o.matsum}, {state::kRbdout, &o.rbdout},
+      {state::kNodout, &o.nodout}, {state::kRcforc, &o.rcforc}, {state::kSphout, &o.sphout},
+      {state::kElout, &o.elout}};
+  for (const auto& [file, req] : reqs)
+    if (req->dt > 0) history_triggers_.push_back({file, req->dt, 0.0});
+}
+
+Simulation::~Simulation() = default;
+
+Real Simulation::end_time() const { return model_.termination.endtim; }
+
+void Simulation::initialize() {
+  if (initialized_) return;
+  state::StepContext ctx{time_, 0, 0, 0, cycle_, &state_};
+  for (int p = 0; p < Schedule::kPhaseCount; ++p)
+    for (state::Stage* st : schedule_.phase(static_cast<state::Phase>(p))) st->initialize(ctx);
+  initialized_ = true;
+  if (model_.termination.endtim <= 0 && model_.termination.endcyc <= 0)
+    terminate(Termination::StageError,
+              "*CONTROL_TERMINATION: neither ENDTIM nor ENDCYC is set; the run would never end");
+}
+
+void Simulation::terminate(Termination t, std::string msg) {
+  done_ = true;
+  result_.reason = t;
+  result_.message = std::move(msg);
+  result_.cycles = cycle_;
+  result_.time = time_;
+}
+
+std::string Simulation::find_non_finite() const {
+  const auto& n = state_.nodes;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const char* what = !finite3(n.x[i]) ? "coordinate" : !finite3(n.v[i]) ? "velocity"
+                     : !finite3(n.f[i]) ? "force" : !finite3(n.a[i]) ? "acceleration" : nullptr;
+    if (what) return fmt::format("node {} has a non-finite {} at cycle {} (t = {:.6e})", model_.nodes.id[i], what, cycle_, time_);
+  }
+  return fmt::format("a non-finite energy appeared at cycle {} (t = {:.6e}) in a stage's state", cycle_, time_);
+}
+
+void Simulation::compute_energy(Real dt_prev, Real dt) {
+  (void)dt_prev;
+  (void)dt;
+  state::EnergyTally e;
+  std::fill(part_internal_.begin(), part_internal_.end(), 0.0);
+  std::fill(part_hourglass_.begin(), part_hourglass_.end(), 0.0);
+  e.part_internal = &part_internal_;
+  e.part_hourglass = &part_hourglass_;
+  for (const auto& st : schedule_.stages()) st->tally_energy(e);
+  global_.internal = e.internal;
+  global_.hourglass = e.hourglass;
+  global_.sliding = e.sliding;
+  global_.damping = e.damping;
+  global_.eroded_internal = e.eroded_internal;
+  global_.eroded_kinetic = e.eroded_kinetic;
+  global_.external_work = external_work_ + e.external_work;
+  global_.kinetic += e.kinetic;
+  global_.momentum += e.momentum;
+  global_.mass += e.mass;
+  global_.total = global_.kinetic + global_.internal + global_.hourglass + global_.sliding + global_.damping;
+  if (!have_initial_total_) {
+    initial_total_ = global_.total;  // energy at t^0 (work booked on cycle 0 is already part of the balance)
+    have_initial_total_ = true;
+  }
+  const Real ref = initial_total_ + global_.external_work;
+  global_.energy_ratio = ref != 0 ? global_.total / ref : 1.0;
+}
+
+bool Simulation::step(OutputSink* sink) {
+  if (!initialized_) initialize();
+  if (done_) return false;
+  auto& n = state_.nodes;
+  const std::int64_t nn = static_cast<std::int64_t>(n.size());
+  state::StepContext ctx{time_, dt_prev_, dt_prev_, 0.5 * dt_prev_, cycle_, &state_};
+  auto run_phase = [&](state::Phase p) {
+    const double t0 = omp_get_wtime();
+    for (state::Stage* st : schedule_.phase(p)) st->run(ctx);
+    phase_s_[static_cast<int>(p)] += omp_get_wtime() - t0;
+  };
+  const double t_engine0 = omp_get_wtime();
+
+  run_phase(state::Phase::PreStep);
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (std::int64_t i = 0; i < nn; ++i) n.f[i].setZero();
+  run_phase(state::Phase::InternalForce);
+  run_phase(state::Phase::ContactForce);
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (std::int64_t i = 0; i < nn; ++i) f_int_[i] = n.f[i];
+  run_phase(state::Phase::ExternalForce);
+
+  for (const auto& st : schedule_.stages()) {
+    std::string msg = st->health_check(ctx);
+    if (!msg.empty()) {
+      terminate(Termination::StageError, std::move(msg));
+      if (sink) write_due_output(*sink, true);
+      return false;
+    }
+  }
+
+  // Time step: TSSFAC x the smallest stage bound (DTINIT on the first cycle, LCTM cap).
+  state::DtBound best;
+  for (const auto& st : schedule_.stages()) {
+    state::DtBound b = st->stable_dt(ctx);
+    if (b.dt < best.dt) best = b;
+  }
+  last_bound_ = best;
+  Real dt = model_.timestep.tssfac * best.dt;
+  if (cycle_ == 0) {
+    if (model_.timestep.dtinit > 0) dt = std::min(dt, model_.timestep.dtinit);
+    if (!std::isfinite(dt) || dt <= 0) {
+      terminate(Termination::DtMin, "no active stage bounds the time step and DTINIT is not set (*CONTROL_TIMESTEP)");
+      return false;
+    }
+    dt_first_ = dt;
+  }
+  if (model_.timestep.lctm >= 0) dt = std::min(dt, model_.curves[model_.timestep.lctm].eval(time_));
+  if (!std::isfinite(dt)) dt = dt_prev_;
+  if (cycle_ > 0 && model_.termination.dtmin > 0 && dt < model_.termination.dtmin * dt_first_) {
+    terminate(Termination::DtMin,
+              fmt::format("time step {:.4e} fell below DTMIN x initial step ({:.4e}) at cycle {} (t = {:.6e}); "
+                          "controlled by {} {}",
+                          dt, model_.termination.dtmin * dt_first_, cycle_, time_,
+                          best.kind.empty() ? "stage" : best.kind, best.id));
+    if (sink) write_due_output(*sink, true);
+    return false;
+  }
+  ctx.dt = dt;
+  const Real h = 0.5 * (dt_prev_ + dt);
+  ctx.dt_velocity = h;
+
+  // a = f / m (rigid and massless nodes get a from their stages).
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad) if (nn > kParallelMin)
+  for (std::int64_t i = 0; i < nn; ++i) {
+    const bool free_node = n.mass[i] > 0 && !(n.flags[i] & state::kNodeRigid);
+    n.a[i] = free_node ? Vec3(n.f[i] / n.mass[i]) : Vec3::Zero();
+    if (!finite3(n.a[i])) bad = 1;
+  }
+  if (bad) {
+    terminate(Termination::NotFinite, find_non_finite());
+    if (sink) write_due_output(*sink, true);
+    return false;
+  }
+  run_phase(state::Phase::RigidBody);
+  run_phase(state::Phase::Constraint);
+
+  // v^{n+1/2} = v^{n-1/2} + h a^n with h = (dt^{n-1/2} + dt^{n+1/2})/2; kinetic energy at t^n from
+  // v^n = v^{n-1/2} + dt^{n-1/2}/2 a^n (the mean of the half-step velocities at constant dt, the
+  // initial velocity on cycle 0); work of every non-internal force over t^{n-1/2}..t^{n+1/2}.
+  const std::int64_t nblocks = static_cast<std::int64_t>(block_vec_.size());
+  const Real dtp = dt_prev_;
+#pragma omp parallel for schedule(static) if (nblocks > 1)
+  for (std::int64_t b = 0; b < nblocks; ++b) {
+    Real ke = 0, w = 0, mass = 0;
+    Vec3 mom = Vec3::Zero();
+    const std::int64_t end = std::min<std::int64_t>(nn, (b + 1) * static_cast<std::int64_t>(kNodeBlock));
+    for (std::int64_t i = b * static_cast<std::int64_t>(kNodeBlock); i < end; ++i) {
+      const Vec3 vold = n.v[i];
+      const Vec3 vnew = vold + h * n.a[i];
+      n.v[i] = vnew;
+      if (n.flags[i] & state::kNodeRigid) continue;
+      const Real m = n.mass[i];
+      if (m <= 0) continue;
+      const Vec3 vm = vold + (0.5 * dtp) * n.a[i];
+      ke += 0.5 * m * vm.squaredNorm();
+      mom += m * vm;
+      mass += m;
+      // trapezoidal work of the non-internal forces over t^{n-1}..t^n (consistent with the
+      // kinetic energy at t^n and the trapezoidal internal energy of the elements)
+      const Vec3 fe = m * n.a[i] - f_int_[i];
+      w += (0.5 * dtp) * (fe + f_ext_prev_[i]).dot(vold);
+      f_ext_prev_[i] = fe;
+    }
+    block_sums_[2 * b] = ke;
+    block_sums_[2 * b + 1] = w;
+    block_vec_[b] = mom;
+    (void)mass;
+  }
+  Real ke = 0, w = 0, mass = 0;
+  Vec3 mom = Vec3::Zero();
+  for (std::int64_t b = 0; b < nblocks; ++b) {
+    ke += block_sums_[2 * b];
+    w += block_sums_[2 * b + 1];
+    mom += block_vec_[b];
+  }
+  for (std::int64_t i = 0; i < nn; ++i)
+    if (!(n.flags[i] & state::kNodeRigid)) mass += n.mass[i];
+  external_work_ += w;
+  global_ = state::GlobalSummary{};
+  global_.kinetic = ke;
+  global_.momentum = mom;
+  global_.mass = mass;
+  global_.dt = dt;
+  global_.dt_element = best.id;
+  global_.dt_element_kind = std::string(best.kind);
+  compute_energy(dtp, dt);
+  sample_time_ = time_;
+  sample_cycle_ = cycle_;
+
+  if (!std::isfinite(global_.total) || !std::isfinite(global_.external_work)) {
+    terminate(Termination::NotFinite, find_non_finite());
+    if (sink) write_due_output(*sink, true);
+    return false;
+  }
+
+  // Termination at t^n (the state is complete here: x^n, stresses at t^n).
+  const auto& term = model_.termination;
+  Termination stop = Termination::Running;
+  if (term.endcyc > 0 && cycle_ >= term.endcyc) stop = Termination::EndCycle;
+  if (term.endtim > 0 && time_ >= term.endtim * (1 - 1e-12)) stop = Termination::EndTime;
+  if (stop != Termination::Running) {
+    terminate(stop, {});
+    if (sink) write_due_output(*sink, true);
+    return false;
+  }
+  if (sink) {
+    const double t0 = omp_get_wtime();
+    write_due_output(*sink, false);
+    output_s_ += omp_get_wtime() - t0;
+  }
+
+#pragma omp parallel for schedule(static) if (nn > kParallelMin)
+  for (std::int64_t i = 0; i < nn; ++i) n.x[i] += dt * n.v[i];
+  run_phase(state::Phase::Update);
+  run_phase(state::Phase::PostStep);
+
+  time_ += dt;
+  dt_prev_ = dt;
+  ++cycle_;
+  engine_total_s_ += omp_get_wtime() - t_engine0;
+  return true;
+}
+
+std::vector<std::pair<std::string, double>> Simulation::timing() const {
+  std::vector<std::pair<std::string, double>> out;
+  double phases = 0;
+  for (int p = 0; p < Schedule::kPhaseCount; ++p) {
+    if (schedule_.phase(static_cast<state::Phase>(p)).empty()) continue;
+    out.emplace_back(std::string(phase_name(static_cast<state::Phase>(p))), phase_s_[p]);
+    phases += phase_s_[p];
+  }
+  out.emplace_back("output", output_s_);
+  out.emplace_back("nodal update, time step, energy", std::max(0.0, engine_total_s_ - phases - output_s_));
+  return out;
+}
+
+state::HistorySample Simulation::sample(std::uint32_t due) const {
+  state::HistorySample h;
+  h.time = sample_time_;
+  h.cycle = sample_cycle_;
+  h.due = due;
+  h.global = global_;
+  h.parts.resize(model_.parts.size());
+  for (std::size_t p = 0; p < model_.parts.size(); ++p) {
+    h.parts[p].part = model_.parts[p].id;
+    h.parts[p].internal = part_internal_[p];
+    h.parts[p].hourglass = part_hourglass_[p];
+  }
+  const auto& n = state_.nodes;
+  for (Index i : model_.output.history_nodes) {
+    state::NodeSummary s;
+    s.node = model_.nodes.id[i];
+    s.x = n.x[i];
+    s.displacement = n.x[i] - n.x0[i];
+    s.v = n.v[i];
+    s.a = n.a[i];
+    h.nodes.push_back(s);
+  }
+  for (const auto& st : schedule_.stages()) st->contribute_history(h);
+  return h;
+}
+
+state::Frame Simulation::frame() const {
+  state::Frame f;
+  f.time = time_;
+  f.cycle = cycle_;
+  for (const auto& st : schedule_.stages()) st->contribute_frame(f);
+  return f;
+}
+
+void Simulation::write_due_output(OutputSink& sink, bool force_all) {
+  const Real eps = 1e-9 * std::max(dt_prev_, Real(1e-30));
+  std::uint32_t due = 0;
+  for (auto& t : history_triggers_) {
+    if (force_all || time_ >= t.next - eps) {
+      due |= t.file;
+      while (t.next <= time_ + eps) t.next += t.dt;
+    }
+  }
+  if (due) sink.write_history(sample(due));
+  const Real d3dt = model_.output.d3plot.dt;
+  bool frame_due = cycle_ == 0 || force_all;
+  if (d3dt > 0 && time_ >= next_d3plot_ - eps) {
+    frame_due = true;
+    while (next_d3plot_ <= time_ + eps) next_d3plot_ += d3dt;
+  }
+  if (frame_due && last_frame_cycle_ != cycle_) {
+    sink.write_frame(frame());
+    last_frame_cycle_ = cycle_;
+  }
+}
+
+RunResult Simulation::run(OutputSink& sink, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  initialize();
+  double next_progress = opt.progress_interval_s;
+  Real max_scale = 0;
+  bool ok = !done_;
+  while (ok) {
+    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
+      // Finish the current state cleanly: write it and stop.
+      terminate(Termination::Interrupted, fmt::format("interrupted at cycle {} (t = {:.6e})", cycle_, time_));
+      std::uint32_t requested = 0;
+      for (const auto& t : history_triggers_) requested |= t.file;
+      if (requested) sink.write_history(sample(requested));
+      if (last_frame_cycle_ != cycle_) sink.write_frame(frame());
+      break;
+    }
+    ok = step(&sink);
+    if (!ok) break;
+    // Energy-ratio safety (only once the energy scale is established).
+    const Real ref = initial_total_ + global_.external_work;
+    max_scale = std::max({max_scale, std::abs(global_.total), std::abs(ref)});
+    if (cycle_ > 20 && ref > 0.05 * max_scale && max_scale > 0 && global_.eroded_internal == 0) {
+      const Real r = global_.energy_ratio;
+      if ((opt.max_energy_ratio > 0 && r > opt.max_energy_ratio) ||
+          (opt.min_energy_ratio > 0 && r < opt.min_energy_ratio)) {
+        terminate(Termination::EnergyRatio,
+                  fmt::format("energy ratio {:.4f} left [{}, {}] at cycle {} (t = {:.6e}); time step controlled by {} {}",
+                              r, opt.min_energy_ratio, opt.max_energy_ratio, cycle_, time_,
+                              last_bound_.kind.empty() ? "stage" : last_bound_.kind, last_bound_.id));
+        write_due_output(sink, true);
+        break;
+      }
+    }
+    if (opt.progress_interval_s > 0 && opt.log && elapsed() >= next_progress) {
+      next_progress = elapsed() + opt.progress_interval_s;
+      const Real end = model_.termination.endtim;
+      double frac = end > 0 ? time_ / end : 0;
+      if (model_.termination.endcyc > 0)
+        frac = std::max(frac, double(cycle_) / double(model_.termination.endcyc));
+      const double el = elapsed();
+      const double eta = frac > 0 ? el * (1 - frac) / frac : 0;
+      fmt::print(opt.log, "cycle {:>9}  t {:.5e}  dt {:.4e}  {:5.1f}%  elapsed {:.1f} s  ETA {:.1f} s\n", cycle_,
+                 time_, dt_prev_, 100 * frac, el, eta);
+      std::fflush(opt.log);
+    }
+  }
+  result_.cycles = cycle_;
+  result_.time = time_;
+  result_.wall_s = elapsed();
+  return result_;
+}
+
+}  // namespace pontoon::engine

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief The explicit time loop: central differences over the active stages (docs/time_loop.md).
+///
+/// Usage: construct with a model and the stage registry, call run() (or initialize() and step()
+/// for tests that inspect the state between cycles). The model must outlive the simulation.
+#pragma once
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/output_sink.hpp"
+#include "engine/schedule.hpp"
+#include "state/stage.hpp"
+#include "state/state.hpp"
+
+namespace pontoon::model { struct Model; }
+
+namespace pontoon::engine {
+
+/// Why the loop stopped.
+enum class Termination { Running, EndTime, EndCycle, Interrupted, DtMin, NotFinite, StageError, EnergyRatio };
+
+/// Text for a reason ("normal termination: ENDTIM reached", ...).
+std::string_view termination_name(Termination t);
+
+struct RunOptions {
+  /// Print progress lines (cycle, time, dt, % done, elapsed, ETA) to `log` at this interval [s];
+  /// <= 0 disables them.
+  double progress_interval_s = 0;
+  std::FILE* log = nullptr;
+  /// Polled every cycle; when it becomes true the run writes a final state and stops.
+  const std::atomic<bool>* stop = nullptr;
+  /// Energy-ratio safety bounds (checked once the energy scale is established). 0 disables.
+  /// Energy creation (ratio > max) is the signature of an instability; energy loss is not
+  /// checked by default: kinematic drivers that start impulsively (a prescribed velocity from
+  /// rest, a CMO constraint removing an initial velocity) legitimately lower the ratio.
+  Real max_energy_ratio = 1.5;
+  Real min_energy_ratio = 0;
+};
+
+struct RunResult {
+  Termination reason = Termination::Running;
+  std::string message;       ///< names element/node/part and cycle on error termination
+  std::int64_t cycles = 0;
+  Real time = 0;
+  double wall_s = 0;
+  /// Normal termination (end time or cycle count reached, or an interrupt honoured cleanly).
+  bool normal() const {
+    return reason == Termination::EndTime || reason == Termination::EndCycle ||
+           reason == Termination::Interrupted;
+  }
+  bool error() const { return !normal(); }
+};
+
+class Simulation {
+ public:
+  /// Builds state (nodes, initial velocities) and the schedule (creates only needed stages).
+  Simulation(const model::Model& m, const state::StageRegistry& registry);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const Schedule& schedule() const { return schedule_; }
+  state::State& state() { return state_; }
+  const state::State& state() const { return state_; }
+  const model::Model& model() const { return model_; }
+
+  /// Calls every stage's initialize(). Done by run() if not done before.
+  void initialize();
+  /// One cycle. Returns false when the run has terminated (see result()); the state is then the
+  /// last good one and no further step may be taken.
+  bool step(OutputSink* sink = nullptr);
+  /// Loop until termination, writing output through `sink`.
+  RunResult run(OutputSink& sink, const RunOptions& opt = {});
+
+  Real time() const { return time_; }
+  std::int64_t cycle() const { return cycle_; }
+  /// Δt of the last step taken (Δt^{n-1/2}).
+  Real dt() const { return dt_prev_; }
+  const RunResult& result() const { return result_; }
+
+  /// Global energies at the last completed cycle (t^n of that cycle).
+  const state::GlobalSummary& global() const { return global_; }
+  /// A full history sample with `due` set as given. Its time and cycle are those of the last
+  /// completed cycle's t^n (energies, stresses and rigid-body states refer to it; the nodes have
+  /// already moved on to x^{n+1} when step() returned true).
+  state::HistorySample sample(std::uint32_t due) const;
+  /// A d3plot-like frame of the current state.
+  state::Frame frame() const;
+
+  /// Wall-clock seconds spent per phase and in the engine's own work, in cycle order.
+  std::vector<std::pair<std::string, double>> timing() const;
+
+  /// End time the loop runs to (ENDTIM), for progress reporting.
+  Real end_time() const;
+
+ private:
+  void compute_energy(Real dt_prev, Real dt);
+  void terminate(Termination t, std::string msg);
+  void write_due_output(OutputSink& sink, bool force_all);
+  std::string find_non_finite() const;
+
+  const model::Model& model_;
+  state::State state_;
+  Schedule schedule_;
+  bool initialized_ = false;
+  bool done_ = false;
+  Real time_ = 0;
+  std::int64_t cycle_ = 0;
+  Real dt_prev_ = 0;
+  Real dt_first_ = 0;
+  Real sample_time_ = 0;           ///< t^n of global_ (the last cycle's state)
+  std::int64_t sample_cycle_ = 0;
+  Real external_work_ = 0;
+  Real initial_total_ = 0;
+  bool have_initial_total_ = false;
+  state::GlobalSummary global_;
+  state::DtBound last_bound_;
+  RunResult result_;
+  std::vector<Vec3> f_int_;              ///< internal + contact forces of this cycle
+  std::vector<Vec3> f_ext_prev_;         ///< non-internal nodal forces of the previous cycle
+  std::vector<Real> block_sums_;         ///< fixed-block partial sums (deterministic reductions)
+  std::vector<Vec3> block_vec_;
+  std::vector<Real> part_internal_, part_hourglass_;
+  // output triggers
+  Real next_d3plot_ = 0;
+  bool frame_written_this_cycle_ = false;
+  struct HistoryTrigger { state::HistoryFile file; Real dt; Real next; };
+  std::vector<HistoryTrigger> history_triggers_;
+  std::int64_t last_frame_cycle_ = -1;
+  std::array<double, Schedule::kPhaseCount> phase_s_{};
+  double output_s_ = 0, engine_total_s_ = 0;
+};
+
+}  // namespace pontoon::engine

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Loads and kinematic conditions on nodes: *LOAD_BODY_X/Y/Z, *BOUNDARY_SPC_NODE/_SET
+/// (and *NODE TC codes), *BOUNDARY_PRESCRIBED_MOTION_NODE/_SET.
+///
+/// Conditions act on the acceleration a^n (after a = f/m, before the velocity update), so that
+/// the engine's v^{n+1/2} = v^{n-1/2} + dt a^n gives the constrained velocity; the reaction
+/// m a - f is what the engine books as external work.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fem/register.hpp"
+#include "model/model.hpp"
+#include "state/state.hpp"
+
+namespace pontoon::fem {
+
+std::unique_ptr<state::StageFactory> make_solid_factory();
+
+namespace {
+
+/// a(t) = -SF curve(t) along the axis (a positive curve in *LOAD_BODY_Z pulls towards -z).
+Vec3 body_load_acceleration(const model::Model& m, const model::BodyLoad& bl, Real t) {
+  Vec3 a = Vec3::Zero();
+  if (bl.curve >= 0) a[bl.axis] = -bl.sf * m.curves[bl.curve].eval(t);
+  return a;
+}
+
+class BodyLoadEvalStage final : public state::Stage {
+ public:
+  BodyLoadEvalStage(const model::Model& m, state::State& s) : m_(m), s_(s) {}
+  std::string_view name() const override { return "body_load_curves"; }
+  state::Phase phase() const override { return state::Phase::PreStep; }
+  void run(state::StepContext& ctx) override {
+    Vec3 g = Vec3::Zero();
+    for (const auto& bl : m_.body_loads)
+      if (bl.part_set < 0) g += body_load_acceleration(m_, bl, ctx.time);
+    s_.body_acceleration = g;
+  }
+  void initialize(state::StepContext& ctx) override { run(ctx); }
+
+ private:
+  const model::Model& m_;
+  state::State& s_;
+};
+
+class BodyLoadStage final : public state::Stage {
+ public:
+  BodyLoadStage(const model::Model& m, state::State& s) : m_(m), s_(s) {
+    for (const auto& bl : m.body_loads) {
+      if (bl.part_set < 0) continue;
+      Restricted r;
+      r.load = &bl;
+      std::vector<std::uint8_t> in(m.nodes.size(), 0);
+      for (Index p : m.part_sets[bl.part_set].parts) {
+        for (std::size_t e = 0; e < m.solids.size(); ++e)
+          if (m.solids.part[e] == p) for (Index a : m.solids.nodes[e]) in[a] = 1;
+        for (std::size_t e = 0; e < m.shells.size(); ++e)
+          if (m.shells.part[e] == p) for (Index a : m.shells.nodes[e]) in[a] = 1;
+      }
+      for (std::size_t i = 0; i < in.size(); ++i)
+        if (in[i]) r.nodes.push_back(static_cast<Index>(i));
+      restricted_.push_back(std::move(r));
+    }
+  }
+  std::string_view name() const override { return "body_loads"; }
+  state::Phase phase() const override { return state::Phase::ExternalForce; }
+  void run(state::StepContext& ctx) override {
+    auto& n = s_.nodes;
+    const Vec3 g = s_.body_acceleration;
+    const std::int64_t nn = static_cast<std::int64_t>(n.size());
+    if (g.squaredNorm() > 0) {
+#pragma omp parallel for schedule(static) if (nn > 8192)
+      for (std::int64_t i = 0; i < nn; ++i) n.f[i] += n.mass[i] * g;
+    }
+    for (const auto& r : restricted_) {
+      const Vec3 a = body_load_acceleration(m_, *r.load, ctx.time);
+      for (Index i : r.nodes) n.f[i] += n.mass[i] * a;
+    }
+  }
+
+ private:
+  struct Restricted {
+    const model::BodyLoad* load = nullptr;
+    std::vector<Index> nodes;
+  };
+  const model::Model& m_;
+  state::State& s_;
+  std::vector<Restricted> restricted_;
+};
+
+class BodyLoadFactory final : public state::StageFactory {
+ public:
+  std::string_view name() const override { return "body_loads"; }
+  bool needed_by(const model::Model& m) const override { return !m.body_loads.empty(); }
+  std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
+    std::vector<std::unique_ptr<state::Stage>> out;
+    out.push_back(std::make_unique<BodyLoadEvalStage>(m, s));
+    out.push_back(std::make_unique<BodyLoadStage>(m, s));
+    return out;
+  }
+};
+
+/// *NODE TC code -> DOF bits (1 x, 2 y, 3 z, 4 xy, 5 yz, 6 zx, 7 xyz).
+std::uint8_t tc_bits(int tc) {
+  switch (tc) {
+    case 1: return 1;
+    case 2: return 2;
+    case 3: return 4;
+    case 4: return 3;
+    case 5: return 6;
+    case 6: return 5;
+    case 7: return 7;
+    default: return 0;
+  }
+}
+
+class SpcStage final : public state::Stage {
+ public:
+  SpcStage(const model::Model& m, state::State& s) : s_(s) {
+    std::vector<std::uint8_t> bits(m.nodes.size(), 0);
+    for (const auto& spc : m.spcs)
+      if (spc.node >= 0) bits[spc.node] |= static_cast<std::uint8_t>(spc.dof & 7);
+    for (std::size_t i = 0; i < m.nodes.tc.size() && i < bits.size(); ++i) bits[i] |= tc_bits(m.nodes.tc[i]);
+    for (std::size_t i = 0; i < bits.size(); ++i) {
+      if (!bits[i]) continue;
+      if (s.nodes.flags[i] & state::kNodeRigid) {
+        skipped_rigid_.push_back(m.nodes.id[i]);
+        continue;
+      }
+      nodes_.push_back(static_cast<Index>(i));
+      dofs_.push_back(bits[i]);
+    }
+  }
+  std::string_view name() const override { return "spc"; }
+  state::Phase phase() const override { return state::Phase::Constraint; }
+  int order() const override { return 10; }  // after prescribed motion: a fixed DOF wins
+  void initialize(state::StepContext&) override {
+    auto& n = s_.nodes;
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      for (int d = 0; d < 3; ++d)
+        if (dofs_[k] & (1u << d)) n.v[nodes_[k]][d] = 0;
+  }
+  void run(state::StepContext& ctx) override {
+    auto& n = s_.nodes;
+    const Real inv = 1 / ctx.dt_velocity;
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      const Index i = nodes_[k];
+      for (int d = 0; d < 3; ++d)
+        if (dofs_[k] & (1u << d)) n.a[i][d] = -n.v[i][d] * inv;
+    }
+  }
+
+ private:
+  state::State& s_;
+  std::vector<Index> nodes_;
+  std::vector<std::uint8_t> dofs_;
+  std::vector<Id> skipped_rigid_;
+};
+
+class SpcFactory final : public state::StageFactory {
+ public:
+  std::string_view name() const override { return "spc"; }
+  bool needed_by(const model::Model& m) const override {
+    if (!m.spcs.empty()) return true;
+    for (auto tc : m.nodes.tc)
+      if (tc) return true;
+    return false;
+  }
+  std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
+    std::vector<std::unique_ptr<state::Stage>> out;
+    out.push_back(std::make_unique<SpcStage>(m, s));
+    return out;
+  }
+};
+
+class PrescribedMotionStage final : public state::Stage {
+ public:
+  PrescribedMotionStage(const model::Model& m, state::State& s) : m_(m), s_(s) {
+    for (const auto& pm : m.prescribed_motions) {
+      if (pm.target == model::MotionTarget::RigidPart) continue;
+      if (pm.curve < 0) continue;
+      Entry en;
+      en.pm = &pm;
+      const int dof = std::abs(pm.dof);
+      if (dof >= 1 && dof <= 3) en.dir = Vec3::Unit(dof - 1);
+      else if (dof == 4 && pm.direction.norm() > 0) en.dir = pm.direction.normalized();
+      else {
+        unsupported_.push_back(fmt::format("*BOUNDARY_PRESCRIBED_MOTION (node) DOF {} is not supported (1-4)", pm.dof));
+        continue;
+      }
+      if (pm.vad < 0 || pm.vad > 2) {
+        unsupported_.push_back(fmt::format("*BOUNDARY_PRESCRIBED_MOTION VAD {} is not supported (0-2)", pm.vad));
+        continue;
+      }
+      if (pm.target == model::MotionTarget::Node) en.nodes.push_back(pm.index);
+      else en.nodes = m.node_sets[pm.index].nodes;
+      entries_.push_back(std::move(en));
+    }
+  }
+  std::string_view name() const override { return "prescribed_motion"; }
+  state::Phase phase() const override { return state::Phase::Constraint; }
+  void run(state::StepContext& ctx) override {
+    auto& n = s_.nodes;
+    const Real t = ctx.time, dt = ctx.dt, h = ctx.dt_velocity;
+    for (const auto& en : entries_) {
+      const auto& pm = *en.pm;
+      if (t < pm.birth || t > pm.death) continue;
+      const auto& c = m_.curves[pm.curve];
+      for (Index i : en.nodes) {
+        const Real v_old = n.v[i].dot(en.dir);
+        Real v_new;
+        if (pm.vad == 0) v_new = pm.sf * c.eval(t + 0.5 * dt);
+        else if (pm.vad == 1) v_new = v_old + h * pm.sf * c.eval(t);
+        else v_new = (pm.sf * c.eval(t + dt) - (n.x[i] - n.x0[i]).dot(en.dir)) / dt;
+        // replace the component of a along dir so that v_old + dt a has the prescribed value
+        const Real a_dir = n.a[i].dot(en.dir);
+        n.a[i] += ((v_new - v_old) / h - a_dir) * en.dir;
+      }
+    }
+  }
+  std::string health_check(const state::StepContext&) const override {
+    return unsupported_.empty() ? std::string{} : unsupported_.front();
+  }
+
+ private:
+  struct Entry {
+    const model::PrescribedMotion* pm = nullptr;
+    Vec3 dir = Vec3::UnitX();
+    std::vector<Index> nodes;
+  };
+  const model::Model& m_;
+  state::State& s_;
+  std::vector<Entry> entries_;
+  std::vector<std::string> unsupported_;
+};
+
+class PrescribedMotionFactory final : public state::StageFactory {
+ public:
+  std::string_view name() const override { return "prescribed_motion"; }
+  bool needed_by(const model::Model& m) const override {
+    for (const auto& pm : m.prescribed_motions)
+      if (pm.target != model::MotionTarget::RigidPart) return true;
+    return false;
+  }
+  std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
+    std::vector<std::unique_ptr<state::Stage>> out;
+    out.push_back(std::make_unique<PrescribedMotionStage>(m, s));
+    return out;
+  }
+};
+
+}  // namespace
+
+void register_stages(state::StageRegistry& reg) {
+  reg.add(make_solid_factory());
+  reg.add(std::make_unique<BodyLoadFactory>());
+  reg.add(std::make_unique<PrescribedMotionFactory>());
+  reg.add(std::make_unique<SpcFactory>());
+}
+
+}  // namespace pontoon::fem

@@ -1,0 +1,588 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Internal forces of deformable solids (ELFORM 1 + hourglass control, ELFORM 2), with
+/// bulk viscosity, Jaumann stress rotation and the material/EOS kernels, over batches of kBatch
+/// elements. Element forces go to a per-element buffer and are gathered per node in a fixed
+/// order (node -> element CSR), so results do not depend on the number of threads.
+///
+/// Kinematics of cycle n (x^n, v^{n-1/2} known): the rate of deformation is evaluated on the
+/// mid-step geometry x^{n-1/2} = x^n - dt^{n-1/2}/2 v^{n-1/2}, the stress is advanced from t^{n-1}
+/// to t^n with D dt^{n-1/2}, and the nodal forces use the geometry x^n.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fem/register.hpp"
+#include "fem/solid_groups.hpp"
+#include "kernels/element/bulk_viscosity.hpp"
+#include "kernels/element/hex8.hpp"
+#include "kernels/element/hex8_full.hpp"
+#include "kernels/element/hex8_volume_derivative.hpp"
+#include "kernels/element/hourglass.hpp"
+#include "kernels/eos/gruneisen.hpp"
+#include "kernels/eos/linear_polynomial.hpp"
+#include "kernels/material/elastic.hpp"
+#include "kernels/material/jaumann.hpp"
+#include "kernels/material/null.hpp"
+#include "kernels/material/piecewise_linear.hpp"
+#include "kernels/material/plastic_kinematic.hpp"
+#include "kernels/voigt.hpp"
+#include "model/model.hpp"
+#include "state/frame.hpp"
+#include "state/state.hpp"
+
+namespace pontoon::fem {
+
+namespace {
+
+namespace ke = kernels::element;
+namespace km = kernels::material;
+namespace keos = kernels::eos;
+using ke::Hex8Nodal;
+constexpr std::int64_t kParallelMin = 8192;  ///< smaller node loops run on one thread
+
+/// Per-batch results, reduced serially in batch order.
+struct BatchStats {
+  Real dt = kInfinity;
+  Index dt_elem = -1;
+  Index negative_volume = -1;  ///< first element with V <= 0
+  Index non_finite = -1;
+  Real eroded_internal = 0;
+  int newly_eroded = 0;
+};
+
+struct PointResult {
+  bool failed = false;
+};
+
+/// Constitutive update of one stress point (non-EOS materials). sigma is already rotated.
+template <SolidMaterial M>
+inline PointResult update_point(const SolidGroup& g, const model::Model& m, const Voigt6& deps, const Voigt6& rate_v,
+                                Real dt, Voigt6& sigma, Voigt6* back, Real& epsp) {
+  PointResult r;
+  if constexpr (M == SolidMaterial::Elastic) {
+    km::elastic_update(g.elastic, deps, sigma);
+  } else if constexpr (M == SolidMaterial::PlasticKinematic) {
+    const auto res = km::plastic_kinematic_update(g.pk, deps, kernels::effective_strain_rate(rate_v), dt, sigma, *back, epsp);
+    r.failed = res.failed;
+  } else if constexpr (M == SolidMaterial::PiecewiseLinear) {
+    const km::HardeningCurve curve = g.lcss_eps.empty()
+                                         ? km::hardening_curve(g.pwl)
+                                         : km::HardeningCurve{g.lcss_eps.data(), g.lcss_sig.data(), static_cast<int>(g.lcss_eps.size())};
+    const Real rate = kernels::effective_strain_rate(rate_v);
+    const Real scale = g.pwl.lcsr >= 0 ? m.curves[g.pwl.lcsr].eval(rate) : 0.0;
+    const auto res = km::piecewise_linear_update(g.pwl, curve, deps, rate, dt, sigma, epsp, scale);
+    r.failed = res.failed;
+  }
+  return r;
+}
+
+/// Dilatational wave speed modulus lambda + 2G of the strength materials.
+inline Real p_wave_modulus(Real e, Real nu) {
+  const km::ElasticModuli em = km::elastic_moduli(e, nu);
+  return em.lambda + 2 * em.g;
+}
+
+class SolidStage final : public state::Stage {
+ public:
+  SolidStage(const model::Model& m, state::State& s) : m_(m), s_(s) {
+    build_solid_groups(m, groups_, es_, errors_);
+    build_gather();
+    lump_mass();
+    for (const auto& g : groups_) {
+      Real mod = 0;
+      switch (g.material) {
+        case SolidMaterial::Elastic: mod = p_wave_modulus(g.elastic.e, g.elastic.pr); break;
+        case SolidMaterial::PlasticKinematic: mod = p_wave_modulus(g.pk.e, g.pk.pr); break;
+        case SolidMaterial::PiecewiseLinear: mod = p_wave_modulus(g.pwl.e, g.pwl.pr); break;
+        default: break;
+      }
+      modulus_.push_back(mod);
+    }
+    const Index nb = batch_count();
+    stats_.assign(static_cast<std::size_t>(nb), {});
+  }
+
+  std::string_view name() const override { return "solid_elements"; }
+  state::Phase phase() const override { return state::Phase::InternalForce; }
+
+  void initialize(state::StepContext&) override {
+    // Initial EOS pressure from E0 at mu = 0.
+    for (const auto& g : groups_) {
+      if (g.material != SolidMaterial::NullLinearPolynomial && g.material != SolidMaterial::NullGruneisen) continue;
+      for (Index e = g.first; e < g.first + g.count; ++e) {
+        const Real p = g.material == SolidMaterial::NullGruneisen ? keos::pressure(g.eos_gr, g.rho0, 0.0, es_.eos_energy[e])
+                                                                  : keos::pressure(g.eos_lp, 0.0, es_.eos_energy[e]);
+        const Real pc = km::null_pressure(g.null, p);
+        es_.pressure[e] = pc;
+        const Index o = es_.sigma_offset[e];
+        const int np = g.elform == 2 ? 8 : 1;
+        for (int k = 0; k < np; ++k) es_.sigma[o + k] = Voigt6(-pc, -pc, -pc, 0, 0, 0);
+      }
+    }
+  }
+
+  void run(state::StepContext& ctx) override {
+    const Real dtp = ctx.dt_prev;
+    Index batch0 = 0;
+    for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+      const SolidGroup& g = groups_[gi];
+      const Index nb = (g.count + kBatch - 1) / kBatch;
+      switch (g.material) {
+        case SolidMaterial::Elastic: dispatch_elform<SolidMaterial::Elastic>(gi, batch0, nb, dtp); break;
+        case SolidMaterial::NullLinearPolynomial: dispatch_elform<SolidMaterial::NullLinearPolynomial>(gi, batch0, nb, dtp); break;
+        case SolidMaterial::NullGruneisen: dispatch_elform<SolidMaterial::NullGruneisen>(gi, batch0, nb, dtp); break;
+        case SolidMaterial::PlasticKinematic: dispatch_elform<SolidMaterial::PlasticKinematic>(gi, batch0, nb, dtp); break;
+        case SolidMaterial::PiecewiseLinear: dispatch_elform<SolidMaterial::PiecewiseLinear>(gi, batch0, nb, dtp); break;
+      }
+      batch0 += nb;
+    }
+    gather_forces();
+    reduce_stats(ctx);
+  }
+
+  state::DtBound stable_dt(const state::StepContext&) const override { return bound_; }
+
+  void tally_energy(state::EnergyTally& e) const override {
+    for (const auto& g : groups_) {
+      Real ie = 0, hg = 0;
+      for (Index k = g.first; k < g.first + g.count; ++k) {
+        if (es_.eroded[k]) continue;
+        ie += es_.internal_energy[k];
+        hg += es_.hourglass_energy[k];
+      }
+      e.internal += ie;
+      e.hourglass += hg;
+      if (e.part_internal) (*e.part_internal)[g.part] += ie;
+      if (e.part_hourglass) (*e.part_hourglass)[g.part] += hg;
+    }
+    e.eroded_internal += eroded_internal_;
+  }
+
+  void contribute_history(state::HistorySample& h) const override {
+    const auto& n = s_.nodes;
+    if (h.is_due(state::kMatsum) || h.due == 0) {
+      for (const auto& g : groups_) {
+        if (g.part >= static_cast<Index>(h.parts.size())) continue;
+        auto& ps = h.parts[g.part];
+        for (Index e = g.first; e < g.first + g.count; ++e) {
+          const Real m8 = es_.mass[e] / 8;
+          for (Index a : es_.nodes[e]) {
+            ps.kinetic += 0.5 * m8 * n.v[a].squaredNorm();
+            ps.momentum += m8 * n.v[a];
+          }
+          ps.mass += es_.mass[e];
+        }
+      }
+    }
+    for (Index se : m_.output.history_solids) {
+      const Index k = elem_of_model_solid(se);
+      if (k < 0) continue;
+      state::SolidElementSummary s;
+      s.element = es_.id[k];
+      s.stress = mean_stress(k);
+      s.pressure = -kernels::voigt_trace(s.stress) / 3;
+      s.effective_plastic_strain = mean_epsp(k);
+      h.solids.push_back(s);
+    }
+  }
+
+  void contribute_frame(state::Frame& f) const override {
+    if (es_.size() == 0) return;
+    const auto& n = s_.nodes;
+    state::FrameBlock blk;
+    blk.name = "solids";
+    std::vector<Index> local(n.size(), -1);
+    std::vector<Index> used;
+    for (std::size_t e = 0; e < es_.size(); ++e)
+      for (Index a : es_.nodes[e])
+        if (local[a] < 0) {
+          local[a] = static_cast<Index>(used.size());
+          used.push_back(a);
+        }
+    for (std::size_t e = 0; e < es_.size(); ++e) {
+      const auto& c = es_.nodes[e];
+      const bool tet = c[3] == c[4] && c[4] == c[5] && c[5] == c[6] && c[6] == c[7];
+      if (tet) {
+        for (int a = 0; a < 4; ++a) blk.connectivity.push_back(local[c[a]]);
+        blk.cell_types.push_back(10);
+      } else {
+        for (int a = 0; a < 8; ++a) blk.connectivity.push_back(local[c[a]]);
+        blk.cell_types.push_back(12);
+      }
+      blk.offsets.push_back(static_cast<std::int64_t>(blk.connectivity.size()));
+    }
+    state::FrameArray disp{"displacement", 3, {}}, vel{"velocity", 3, {}}, acc{"acceleration", 3, {}};
+    blk.points.reserve(used.size());
+    for (Index g : used) {
+      blk.points.push_back(n.x[g]);
+      for (int d = 0; d < 3; ++d) {
+        disp.values.push_back(n.x[g][d] - n.x0[g][d]);
+        vel.values.push_back(n.v[g][d]);
+        acc.values.push_back(n.a[g][d]);
+      }
+    }
+    blk.point_data = {std::move(disp), std::move(vel), std::move(acc)};
+    state::FrameArray stress{"stress", 6, {}}, vm{"von_mises", 1, {}}, pres{"pressure", 1, {}},
+        eps{"effective_plastic_strain", 1, {}}, rho{"density", 1, {}}, ie{"internal_energy", 1, {}},
+        pid{"part_id", 1, {}}, ero{"eroded", 1, {}};
+    for (std::size_t e = 0; e < es_.size(); ++e) {
+      const Voigt6 s = mean_stress(static_cast<Index>(e));
+      for (int k = 0; k < 6; ++k) stress.values.push_back(s[k]);
+      vm.values.push_back(kernels::von_mises(s));
+      pres.values.push_back(-kernels::voigt_trace(s) / 3);
+      eps.values.push_back(mean_epsp(static_cast<Index>(e)));
+      rho.values.push_back(es_.volume[e] > 0 ? es_.mass[e] / es_.volume[e] : 0.0);
+      ie.values.push_back(es_.volume[e] > 0 ? es_.internal_energy[e] / es_.volume[e] : 0.0);
+      pid.values.push_back(static_cast<Real>(m_.parts[es_.part[e]].id));
+      ero.values.push_back(es_.eroded[e] ? 1.0 : 0.0);
+    }
+    blk.cell_data = {std::move(stress), std::move(vm), std::move(pres), std::move(eps),
+                     std::move(rho), std::move(ie), std::move(pid), std::move(ero)};
+    f.blocks.push_back(std::move(blk));
+  }
+
+  std::string health_check(const state::StepContext& ctx) const override {
+    if (!errors_.empty()) {
+      std::string msg = errors_.front();
+      for (std::size_t i = 1; i < errors_.size(); ++i) msg += "; " + errors_[i];
+      return msg;
+    }
+    if (negative_volume_ >= 0)
+      return fmt::format("negative volume in solid element {} (part {}) at cycle {} (t = {:.6e})",
+                         es_.id[negative_volume_], m_.parts[es_.part[negative_volume_]].id, ctx.cycle, ctx.time);
+    if (non_finite_ >= 0)
+      return fmt::format("non-finite stress or force in solid element {} (part {}) at cycle {} (t = {:.6e})",
+                         es_.id[non_finite_], m_.parts[es_.part[non_finite_]].id, ctx.cycle, ctx.time);
+    return {};
+  }
+
+  /// Read access for tests.
+  const SolidElementState& elements() const { return es_; }
+
+ private:
+  Index batch_count() const {
+    Index nb = 0;
+    for (const auto& g : groups_) nb += (g.count + kBatch - 1) / kBatch;
+    return nb;
+  }
+
+  Index elem_of_model_solid(Index model_elem) const {
+    const Id id = m_.solids.id[model_elem];
+    for (std::size_t k = 0; k < es_.size(); ++k)
+      if (es_.id[k] == id) return static_cast<Index>(k);
+    return -1;
+  }
+
+  Voigt6 mean_stress(Index e) const {
+    const Index o = es_.sigma_offset[e];
+    const Index np = (static_cast<std::size_t>(e) + 1 < es_.size() ? es_.sigma_offset[e + 1] : static_cast<Index>(es_.sigma.size())) - o;
+    Voigt6 s = Voigt6::Zero();
+    for (Index k = 0; k < np; ++k) s += es_.sigma[o + k];
+    return s / static_cast<Real>(np);
+  }
+  Real mean_epsp(Index e) const {
+    const Index o = es_.sigma_offset[e];
+    const Index np = (static_cast<std::size_t>(e) + 1 < es_.size() ? es_.sigma_offset[e + 1] : static_cast<Index>(es_.sigma.size())) - o;
+    Real s = 0;
+    for (Index k = 0; k < np; ++k) s += es_.epsp[o + k];
+    return s / static_cast<Real>(np);
+  }
+
+  void build_gather() {
+    const std::size_t nn = s_.nodes.size();
+    std::vector<Index> count(nn + 1, 0);
+    for (std::size_t e = 0; e < es_.size(); ++e)
+      for (Index a : es_.nodes[e]) ++count[a + 1];
+    for (std::size_t i = 0; i < nn; ++i) count[i + 1] += count[i];
+    gather_offsets_ = count;
+    gather_slots_.assign(static_cast<std::size_t>(count[nn]), 0);
+    std::vector<Index> fill(count.begin(), count.end() - 1);
+    for (std::size_t e = 0; e < es_.size(); ++e)
+      for (int a = 0; a < 8; ++a) gather_slots_[fill[es_.nodes[e][a]]++] = static_cast<std::int64_t>(e) * 8 + a;
+    for (std::size_t i = 0; i < nn; ++i)
+      if (count[i + 1] > count[i]) gather_nodes_.push_back(static_cast<Index>(i));
+  }
+
+  void lump_mass() {
+    auto& n = s_.nodes;
+    for (std::size_t e = 0; e < es_.size(); ++e) {
+      const auto& c = es_.nodes[e];
+      std::array<Index, 8> u = c;
+      std::sort(u.begin(), u.end());
+      const auto end = std::unique(u.begin(), u.end());
+      const Real share = es_.mass[e] / static_cast<Real>(end - u.begin());
+      for (auto it = u.begin(); it != end; ++it) {
+        n.mass[*it] += share;
+        n.flags[*it] |= state::kNodeHasMass;
+      }
+    }
+  }
+
+  void gather_forces() {
+    auto& f = s_.nodes.f;
+    const std::int64_t ng = static_cast<std::int64_t>(gather_nodes_.size());
+    const Real* fe = es_.force.empty() ? nullptr : es_.force.front().data();
+#pragma omp parallel for schedule(static) if (ng > kParallelMin)
+    for (std::int64_t k = 0; k < ng; ++k) {
+      const Index i = gather_nodes_[k];
+      Vec3 sum = Vec3::Zero();
+      for (Index s = gather_offsets_[i]; s < gather_offsets_[i + 1]; ++s) {
+        const Real* p = fe + gather_slots_[s] * 3;
+        sum[0] += p[0];
+        sum[1] += p[1];
+        sum[2] += p[2];
+      }
+      f[i] += sum;
+    }
+  }
+
+  void reduce_stats(const state::StepContext& ctx) {
+    (void)ctx;
+    state::DtBound b;
+    for (const auto& st : stats_) {
+      if (st.dt < b.dt) {
+        b.dt = st.dt;
+        b.id = es_.id[st.dt_elem];
+      }
+      if (st.negative_volume >= 0 && negative_volume_ < 0) negative_volume_ = st.negative_volume;
+      if (st.non_finite >= 0 && non_finite_ < 0) non_finite_ = st.non_finite;
+      eroded_internal_ += st.eroded_internal;
+    }
+    b.kind = "solid";
+    bound_ = b;
+  }
+
+  template <SolidMaterial M>
+  void dispatch_elform(std::size_t gi, Index batch0, Index nb, Real dtp) {
+    if (groups_[gi].elform == 2) process<M, 2>(gi, batch0, nb, dtp);
+    else process<M, 1>(gi, batch0, nb, dtp);
+  }
+
+  template <SolidMaterial M, int Elform>
+  void process(std::size_t gi, Index batch0, Index nb, Real dtp) {
+    const SolidGroup& g = groups_[gi];
+    const Real modulus = modulus_[gi];
+    const auto& nx = s_.nodes.x;
+    const auto& nv = s_.nodes.v;
+    constexpr bool kNull = M == SolidMaterial::NullLinearPolynomial || M == SolidMaterial::NullGruneisen;
+#pragma omp parallel for schedule(dynamic, 1) if (nb > 1)
+    for (Index b = 0; b < nb; ++b) {
+      BatchStats st;
+      const Index e0 = g.first + b * kBatch;
+      const Index e1 = std::min(g.first + g.count, e0 + kBatch);
+      for (Index e = e0; e < e1; ++e) {
+        Hex8Nodal& fe = es_.force[e];
+        if (es_.eroded[e]) {
+          fe.setZero();
+          continue;
+        }
+        const auto& conn = es_.nodes[e];
+        Hex8Nodal X, V;
+        for (int a = 0; a < 8; ++a) {
+          X.col(a) = nx[conn[a]];
+          V.col(a) = nv[conn[a]];
+        }
+        const Real vol_old = es_.volume[e];
+        const Index so = es_.sigma_offset[e];
+        Real dkk = 0;
+        bool failed = false;
+        Real de = 0;  // internal energy increment (non-EOS)
+        Voigt6 rate_mean = Voigt6::Zero();
+        // Current geometry.
+        Real vol;
+        ke::Hex8Gradient gcur;
+        ke::Hex8FullOperator opcur;
+        if constexpr (Elform == 1) {
+          gcur = ke::hex8_uniform_gradient_fast(X);
+          vol = gcur.volume;
+        } else {
+          opcur = ke::hex8_full_operator(X);
+          vol = opcur.volume;
+          if (!opcur.valid) vol = std::min(vol, Real(0));
+        }
+        if (!(vol > 0)) {
+          if (st.negative_volume < 0) st.negative_volume = e;
+          fe.setZero();
+          continue;
+        }
+        if (dtp > 0) {
+          const Hex8Nodal Xm = X - (0.5 * dtp) * V;
+          if constexpr (Elform == 1) {
+            const ke::Hex8Gradient gm = ke::hex8_uniform_gradient_fast(Xm);
+            const Mat3 L = V * gm.b.transpose();
+            const Mat3 W = 0.5 * (L - L.transpose());
+            const Voigt6 rate = kernels::strain_to_voigt(L);
+            rate_mean = rate;
+            dkk = L.trace();
+            const Voigt6 deps = dtp * rate;
+            Voigt6& sig = es_.sigma[so];
+            if constexpr (!kNull) {
+              // Jaumann rotation split symmetrically around the constitutive update (half a step
+              // each side): second-order accurate in the spin-strain coupling.
+              const Mat3 R = km::hughes_winget_rotation(W, 0.5 * dtp);
+              sig = km::rotate_stress(sig, R);
+              Voigt6* back = es_.back.empty() ? nullptr : &es_.back[so];
+              if constexpr (M == SolidMaterial::PlasticKinematic) *back = km::rotate_stress(*back, R);
+              const Voigt6 s_rot = sig;
+              const auto r = update_point<M>(g, m_, deps, rate, dtp, sig, back, es_.epsp[so]);
+              failed = r.failed;
+              de += 0.5 * gm.volume * (s_rot + sig).dot(deps);
+              sig = km::rotate_stress(sig, R);
+              if constexpr (M == SolidMaterial::PlasticKinematic) *back = km::rotate_stress(*back, R);
+            } else {
+              de += gm.volume;  // mid-step volume, used below
+            }
+          } else {
+            const ke::Hex8FullOperator opm = ke::hex8_full_operator(Xm);
+            Real vm = 0;
+            for (int q = 0; q < 8; ++q) {
+              const Mat3 D = ke::hex8_full_rate(opm, q, V);
+              const Mat3 W = ke::hex8_full_spin(opm, q, V);
+              const Voigt6 rate = kernels::strain_to_voigt(D);
+              rate_mean += opm.weight[q] * rate;
+              vm += opm.weight[q];
+              const Voigt6 deps = dtp * rate;
+              Voigt6& sig = es_.sigma[so + q];
+              if constexpr (!kNull) {
+                const Mat3 R = km::hughes_winget_rotation(W, 0.5 * dtp);
+                sig = km::rotate_stress(sig, R);
+                Voigt6* back = es_.back.empty() ? nullptr : &es_.back[so + q];
+                if constexpr (M == SolidMaterial::PlasticKinematic) *back = km::rotate_stress(*back, R);
+                const Voigt6 s_rot = sig;
+                const auto r = update_point<M>(g, m_, deps, rate, dtp, sig, back, es_.epsp[so + q]);
+                failed = failed || r.failed;
+                de += 0.5 * opm.weight[q] * (s_rot + sig).dot(deps);
+                sig = km::rotate_stress(sig, R);
+                if constexpr (M == SolidMaterial::PlasticKinematic) *back = km::rotate_stress(*back, R);
+              }
+            }
+            rate_mean /= vm;
+            dkk = kernels::voigt_trace(rate_mean);
+            if constexpr (kNull) de = vm;
+          }
+        }
+        const Real rho = g.rho0 * es_.volume0[e] / vol;
+        // Sound speed and (for MAT_NULL) the EOS update.
+        Real c;
+        if constexpr (kNull) {
+          const Real mu = es_.volume0[e] / vol - 1;
+          Real E = es_.eos_energy[e];
+          if constexpr (M == SolidMaterial::NullGruneisen) c = keos::sound_speed(g.eos_gr, g.rho0, mu, E);
+          else c = keos::sound_speed(g.eos_lp, g.rho0, mu, E);
+          if (!(c > 0)) c = 1e-6;  // fully expanded; keeps dt finite
+          const Real lq = ke::bulk_viscosity_length(vol);
+          const Real q = ke::bulk_viscosity(g.q1, g.q2, rho, lq, c, dkk);
+          if (dtp > 0) {
+            const Real vmid = de;
+            const Voigt6 svisc = km::null_viscous_stress(g.null, rate_mean);
+            const Real de_other = svisc.dot(rate_mean) * dtp * vmid / es_.volume0[e];
+            const Real dv = (vol - vol_old) / es_.volume0[e];
+            keos::EnergyUpdate u;
+            if constexpr (M == SolidMaterial::NullGruneisen)
+              u = keos::update_energy(g.eos_gr, g.rho0, mu, E, es_.pressure[e], dv, es_.q[e], q, de_other, g.null.pc);
+            else
+              u = keos::update_energy(g.eos_lp, g.rho0, mu, E, es_.pressure[e], dv, es_.q[e], q, de_other, g.null.pc);
+            E = u.e;
+            es_.eos_energy[e] = E;
+            es_.pressure[e] = u.p;
+            const Voigt6 sig = km::null_stress(g.null, u.p, rate_mean);
+            for (int k = 0; k < (Elform == 2 ? 8 : 1); ++k) es_.sigma[so + k] = sig;
+            es_.internal_energy[e] = E * es_.volume0[e];
+            if (km::null_eroded(g.null, vol / es_.volume0[e])) failed = true;
+          }
+          es_.q[e] = q;
+        } else {
+          c = std::sqrt(modulus / rho);
+          const Real lq = ke::bulk_viscosity_length(vol);
+          const Real q = ke::bulk_viscosity(g.q1, g.q2, rho, lq, c, dkk);
+          // bulk viscosity work over the step: -q tr(D) V dt (>= 0 in compression)
+          if (dtp > 0) de += -0.5 * (q + es_.q[e]) * dkk * dtp * 0.5 * (vol + vol_old);
+          es_.q[e] = q;
+          es_.internal_energy[e] += de;
+          es_.pressure[e] = -kernels::voigt_trace(es_.sigma[so]) / 3;
+        }
+        es_.volume[e] = vol;
+        if (failed) {
+          es_.eroded[e] = 1;
+          st.eroded_internal += es_.internal_energy[e];
+          ++st.newly_eroded;
+          fe.setZero();
+          continue;
+        }
+        const Real q = es_.q[e];
+        if constexpr (Elform == 1) {
+          Voigt6 s = es_.sigma[so];
+          s[0] -= q;
+          s[1] -= q;
+          s[2] -= q;
+          fe = ke::hex8_internal_force(gcur.b, vol, s);
+          ke::HourglassResult hr;
+          ke::HourglassStress dummy;
+          ke::HourglassStress& qh = es_.q_hg.empty() ? dummy : es_.q_hg[e];
+          if (ke::hourglass_force(g.ihq, g.qm, rho, c, vol, dtp, X, gcur.b, V, qh, hr)) {
+            fe += hr.force;
+            es_.hourglass_energy[e] += hr.energy;
+          }
+        } else {
+          Voigt6 s[8];
+          for (int k = 0; k < 8; ++k) {
+            s[k] = es_.sigma[so + k];
+            s[k][0] -= q;
+            s[k][1] -= q;
+            s[k][2] -= q;
+          }
+          fe = ke::hex8_full_internal_force(opcur, s);
+        }
+        if (!fe.allFinite() && st.non_finite < 0) st.non_finite = e;
+        const Real l = ke::hex8_characteristic_length(X, vol);
+        const Real dte = ke::stable_time_step(l, c, g.q1, g.q2, dkk);
+        es_.dt[e] = dte;
+        if (dte < st.dt) {
+          st.dt = dte;
+          st.dt_elem = e;
+        }
+      }
+      stats_[batch0 + b] = st;
+    }
+  }
+
+  const model::Model& m_;
+  state::State& s_;
+  std::vector<SolidGroup> groups_;
+  SolidElementState es_;
+  std::vector<Real> modulus_;
+  std::vector<std::string> errors_;
+  std::vector<Index> gather_offsets_;
+  std::vector<std::int64_t> gather_slots_;
+  std::vector<Index> gather_nodes_;
+  std::vector<BatchStats> stats_;
+  state::DtBound bound_;
+  Index negative_volume_ = -1, non_finite_ = -1;
+  Real eroded_internal_ = 0;
+};
+
+class SolidFactory final : public state::StageFactory {
+ public:
+  std::string_view name() const override { return "solids"; }
+  bool needed_by(const model::Model& m) const override {
+    for (std::size_t e = 0; e < m.solids.size(); ++e) {
+      const Index mi = m.parts[m.solids.part[e]].material;
+      if (mi >= 0 && m.materials[mi].kind != model::MaterialKind::Rigid) return true;
+    }
+    return false;
+  }
+  std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
+    std::vector<std::unique_ptr<state::Stage>> out;
+    out.push_back(std::make_unique<SolidStage>(m, s));
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<state::StageFactory> make_solid_factory() { return std::make_unique<SolidFactory>(); }
+
+}  // namespace pontoon::fem

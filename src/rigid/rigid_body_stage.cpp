@@ -1,0 +1,510 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Rigid bodies: *MAT_RIGID parts (merged by *CONSTRAINED_RIGID_BODIES, extended by
+/// *CONSTRAINED_EXTRA_NODES), *CONSTRAINED_NODAL_RIGID_BODY; CMO/CON1/CON2 constraints and
+/// *BOUNDARY_PRESCRIBED_MOTION_RIGID.
+///
+/// Each body integrates its translational momentum and its angular momentum in the global
+/// frame (which contains Euler's gyroscopic terms) with the same half-step scheme as the nodes:
+///   v_c^{n+1/2} = v_c^{n-1/2} + dt F^n / M,   L^{n+1/2} = L^{n-1/2} + dt T^n,
+///   omega^{n+1/2} = I(R^n)^{-1} L^{n+1/2},    c^{n+1} = c^n + dt v_c,   R^{n+1} = exp(omega dt) R^n.
+/// Node velocities are then set so that the engine's x^{n+1} = x^n + dt v^{n+1/2} lands exactly
+/// on the rigid placement c^{n+1} + R^{n+1} (X - c^0): the body never distorts.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "kernels/material/params.hpp"
+#include "model/model.hpp"
+#include "rigid/mass_properties.hpp"
+#include "rigid/register.hpp"
+#include "state/frame.hpp"
+#include "state/state.hpp"
+
+namespace pontoon::rigid {
+
+namespace {
+
+Mat3 rotation_exp(const Vec3& phi) {
+  const Real th = phi.norm();
+  Mat3 k;
+  k << 0, -phi[2], phi[1], phi[2], 0, -phi[0], -phi[1], phi[0], 0;
+  Real s, c;
+  if (th < 1e-6) {
+    s = 1 - th * th / 6;
+    c = 0.5 - th * th / 24;
+  } else {
+    s = std::sin(th) / th;
+    c = (1 - std::cos(th)) / (th * th);
+  }
+  return Mat3::Identity() + s * k + c * k * k;
+}
+
+/// LS-DYNA's 0-7 code: 1 x, 2 y, 3 z, 4 x+y, 5 y+z, 6 z+x, 7 all.
+std::array<bool, 3> decode_dir_code(int code) {
+  switch (code) {
+    case 1: return {true, false, false};
+    case 2: return {false, true, false};
+    case 3: return {false, false, true};
+    case 4: return {true, true, false};
+    case 5: return {false, true, true};
+    case 6: return {true, false, true};
+    case 7: return {true, true, true};
+    default: return {false, false, false};
+  }
+}
+
+struct Motion {
+  int dof = 0;   // 1..3 translation, 4 along direction, 5..7 rotation, 8 rotation about direction
+  int vad = 0;
+  Index curve = kInvalidIndex;
+  Real sf = 1, birth = 0, death = 1e28;
+  Vec3 dir = Vec3::Zero();
+};
+
+struct Body {
+  Id id = 0;                      // part ID (master) or CNRB PID
+  std::vector<Index> parts;       // dense part indices (for matsum / body loads)
+  std::vector<Index> nodes;       // dense node indices, sorted
+  std::vector<Vec3> rel0;         // X_i - c0
+  std::vector<Index> solids, shells;
+  Real mass = 0, mass_elements = 0;
+  Vec3 c0 = Vec3::Zero(), c = Vec3::Zero(), cel_rel0 = Vec3::Zero();
+  Vec3 c_n = Vec3::Zero();        // c.g. at t^n of the last cycle (c is already c^{n+1})
+  Vec3 v = Vec3::Zero(), omega = Vec3::Zero(), L = Vec3::Zero();
+  Vec3 v_mid = Vec3::Zero(), omega_mid = Vec3::Zero(), acc = Vec3::Zero(), alpha = Vec3::Zero();
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  Mat3 I0 = Mat3::Zero(), R = Mat3::Identity();
+  std::array<bool, 3> fix_t{false, false, false}, fix_r{false, false, false};
+  std::vector<Motion> motions;
+  Real ext_work = 0;
+  Vec3 f_ext_prev = Vec3::Zero();
+  bool has_body_load_parts = true;
+};
+
+class RigidBodyStage final : public state::Stage {
+ public:
+  RigidBodyStage(const model::Model& m, state::State& s) : m_(m), s_(s) { build(); }
+
+  std::string_view name() const override { return "rigid_bodies"; }
+  state::Phase phase() const override { return state::Phase::RigidBody; }
+
+  void initialize(state::StepContext&) override {
+    const auto& n = s_.nodes;
+    for (auto& b : bodies_) {
+      MassMoments mm = element_moments_[&b - bodies_.data()];
+      b.mass_elements = mm.m;
+      const Vec3 cel = mm.centre();
+      for (Index i : b.nodes)
+        if (n.mass[i] > 0) mm.add_point(n.mass[i], n.x0[i]);
+      b.mass = mm.m;
+      if (b.mass <= 0) {
+        error_ = fmt::format("rigid body {} has no mass (no elements with density and no nodal mass)", b.id);
+        continue;
+      }
+      b.c0 = b.c = b.c_n = mm.centre();
+      b.cel_rel0 = cel - b.c0;
+      b.I0 = mm.inertia_about_centre();
+      b.rel0.resize(b.nodes.size());
+      for (std::size_t k = 0; k < b.nodes.size(); ++k) b.rel0[k] = n.x0[b.nodes[k]] - b.c0;
+      // Initial velocity: the rigid field that best fits the nodes' initial velocities.
+      fit_initial_velocity(b);
+      apply_constraints_initial(b);
+      b.L = b.I0 * b.omega;
+      b.v_mid = b.v;
+      b.omega_mid = b.omega;
+    }
+  }
+
+  void run(state::StepContext& ctx) override {
+    auto& n = s_.nodes;
+    const Real dt = ctx.dt, dtp = ctx.dt_prev, t = ctx.time, h = ctx.dt_velocity;
+    for (auto& b : bodies_) {
+      if (b.mass <= 0) continue;
+      const Vec3 g = body_acc(b, t);
+      const Vec3 cel = b.c + b.R * b.cel_rel0;
+      Vec3 F = b.mass_elements * g, T = (cel - b.c).cross(b.mass_elements * g);
+      for (Index i : b.nodes) {
+        F += n.f[i];
+        T += (n.x[i] - b.c).cross(n.f[i]);
+      }
+      b.force = F;
+      b.moment = T;
+      b.c_n = b.c;
+      const Vec3 v_old = b.v, w_old = b.omega;
+      // translation
+      Vec3 v_free = b.v + h * F / b.mass;
+      Vec3 v_new = v_free;
+      for (int d = 0; d < 3; ++d)
+        if (b.fix_t[d]) v_new[d] = 0;
+      // rotation
+      const Mat3 Ig = b.R * b.I0 * b.R.transpose();
+      const Vec3 L_free = b.L + h * T;
+      std::array<bool, 3> fixed_r = b.fix_r;
+      Vec3 w_new = solve_omega(Ig, L_free, fixed_r, Vec3::Zero());
+      // prescribed motion
+      bool any_rot = false;
+      Vec3 w_presc = Vec3::Zero();
+      std::array<bool, 3> presc_r{false, false, false};
+      for (const auto& mo : b.motions) {
+        if (t < mo.birth || t > mo.death) continue;
+        const auto& cv = m_.curves[mo.curve];
+        const bool rot = mo.dof >= 5;
+        Vec3 dir = mo.dof == 4 || mo.dof == 8 ? mo.dir : Vec3::Unit(((mo.dof - 1) % 4) % 3);
+        if (mo.dof >= 5 && mo.dof <= 7) dir = Vec3::Unit(mo.dof - 5);
+        const Vec3 cur = rot ? w_old : v_old;
+        Real target = 0;
+        if (mo.vad == 0) target = mo.sf * cv.eval(t + 0.5 * dt);
+        else if (mo.vad == 1) target = cur.dot(dir) + h * mo.sf * cv.eval(t);
+        else if (mo.vad == 2 && !rot) target = (mo.sf * cv.eval(t + dt) - (b.c - b.c0).dot(dir)) / dt;
+        else continue;
+        if (rot) {
+          w_presc += (target - w_presc.dot(dir)) * dir;
+          for (int d = 0; d < 3; ++d) if (std::abs(dir[d]) > 0.5) presc_r[d] = true;
+          any_rot = true;
+        } else {
+          v_new += (target - v_new.dot(dir)) * dir;
+        }
+      }
+      if (any_rot) {
+        for (int d = 0; d < 3; ++d) fixed_r[d] = fixed_r[d] || presc_r[d];
+        w_new = solve_omega(Ig, L_free, fixed_r, w_presc);
+      }
+      const Vec3 L_new = Ig * w_new;
+      // work of the reactions of constraints / prescribed motion
+      const Vec3 Rf = b.mass * (v_new - v_free) / h;
+      const Vec3 Rm = (L_new - L_free) / h;
+      // External work. Body loads on the whole body mass (element mass here, nodal masses
+      // through f): trapezoidal rule over t^{n-1}..t^n. Constraint and prescribed-motion
+      // reactions: the kinetic energy their impulse changes, I . (v_free + v_new)/2, exact also
+      // for an impulsive start (a prescribed velocity or a CMO constraint acting on cycle 0).
+      const Vec3 Fg = b.mass * g;
+      b.ext_work += 0.5 * dtp * (Fg + b.f_ext_prev).dot(v_old);
+      b.f_ext_prev = Fg;
+      const Vec3 w_free = solve_omega(Ig, L_free, {false, false, false}, Vec3::Zero());
+      b.ext_work += 0.5 * h * (Rf.dot(v_free + v_new) + Rm.dot(w_free + w_new));
+      b.acc = (v_new - v_old) / h;
+      b.alpha = (w_new - w_old) / h;
+      b.v_mid = v_old + (0.5 * dtp) * b.acc;
+      b.omega_mid = w_old + (0.5 * dtp) * b.alpha;
+      b.v = v_new;
+      b.omega = w_new;
+      b.L = L_new;
+      // kinematics of the nodes
+      const Vec3 c_next = b.c + dt * v_new;
+      const Mat3 R_next = rotation_exp(dt * w_new) * b.R;
+      for (std::size_t k = 0; k < b.nodes.size(); ++k) {
+        const Index i = b.nodes[k];
+        const Vec3 target = c_next + R_next * b.rel0[k];
+        const Vec3 vi = (target - n.x[i]) / dt;
+        n.a[i] = (vi - n.v[i]) / h;
+      }
+      b.c = c_next;
+      b.R = R_next;
+    }
+  }
+
+  state::DtBound stable_dt(const state::StepContext&) const override { return dt_bound_; }
+
+  void tally_energy(state::EnergyTally& e) const override {
+    for (const auto& b : bodies_) {
+      if (b.mass <= 0) continue;
+      const Mat3 Ig = b.R * b.I0 * b.R.transpose();
+      e.kinetic += 0.5 * b.mass * b.v_mid.squaredNorm() + 0.5 * b.omega_mid.dot(Ig * b.omega_mid);
+      e.momentum += b.mass * b.v_mid;
+      e.mass += b.mass;
+      e.external_work += b.ext_work;
+    }
+  }
+
+  void contribute_history(state::HistorySample& h) const override {
+    for (const auto& b : bodies_) {
+      state::RigidBodySummary r;
+      r.part = b.id;
+      r.x = b.c_n;
+      r.displacement = b.c_n - b.c0;
+      r.v = b.v_mid;
+      r.a = b.acc;
+      r.omega = b.omega_mid;
+      r.alpha = b.alpha;
+      r.force = b.force;
+      r.moment = b.moment;
+      h.rigid_bodies.push_back(r);
+      if (!b.parts.empty() && b.parts.front() < static_cast<Index>(h.parts.size())) {
+        auto& p = h.parts[b.parts.front()];
+        const Mat3 Ig = b.R * b.I0 * b.R.transpose();
+        p.kinetic += 0.5 * b.mass * b.v_mid.squaredNorm() + 0.5 * b.omega_mid.dot(Ig * b.omega_mid);
+        p.mass += b.mass;
+        p.momentum += b.mass * b.v_mid;
+        p.rigid_velocity = b.v_mid;
+      }
+    }
+  }
+
+  void contribute_frame(state::Frame& f) const override {
+    if (frame_solids_.empty() && frame_shells_.empty()) return;
+    const auto& n = s_.nodes;
+    state::FrameBlock blk;
+    blk.name = "rigid";
+    std::vector<Index> local(n.size(), -1);
+    std::vector<Index> used;
+    auto map = [&](Index g) {
+      if (local[g] < 0) {
+        local[g] = static_cast<Index>(used.size());
+        used.push_back(g);
+      }
+      return local[g];
+    };
+    std::vector<Real> pid;
+    for (Index e : frame_solids_) {
+      for (Index g : m_.solids.nodes[e]) blk.connectivity.push_back(map(g));
+      blk.offsets.push_back(static_cast<std::int64_t>(blk.connectivity.size()));
+      blk.cell_types.push_back(12);
+      pid.push_back(static_cast<Real>(m_.parts[m_.solids.part[e]].id));
+    }
+    for (Index e : frame_shells_) {
+      for (Index g : m_.shells.nodes[e]) blk.connectivity.push_back(map(g));
+      blk.offsets.push_back(static_cast<std::int64_t>(blk.connectivity.size()));
+      blk.cell_types.push_back(9);
+      pid.push_back(static_cast<Real>(m_.parts[m_.shells.part[e]].id));
+    }
+    state::FrameArray disp{"displacement", 3, {}}, vel{"velocity", 3, {}}, acc{"acceleration", 3, {}};
+    for (Index g : used) {
+      blk.points.push_back(n.x[g]);
+      for (int d = 0; d < 3; ++d) {
+        disp.values.push_back(n.x[g][d] - n.x0[g][d]);
+        vel.values.push_back(n.v[g][d]);
+        acc.values.push_back(n.a[g][d]);
+      }
+    }
+    blk.point_data = {std::move(disp), std::move(vel), std::move(acc)};
+    blk.cell_data.push_back({"part_id", 1, std::move(pid)});
+    f.blocks.push_back(std::move(blk));
+  }
+
+  std::string health_check(const state::StepContext&) const override { return error_; }
+
+ private:
+  static Vec3 solve_omega(const Mat3& I, const Vec3& L, const std::array<bool, 3>& fixed, const Vec3& w_fixed) {
+    // Free components satisfy I_ff w_f = L_f - I_fc w_c; fixed ones take w_fixed.
+    int free_idx[3], nf = 0;
+    for (int d = 0; d < 3; ++d)
+      if (!fixed[d]) free_idx[nf++] = d;
+    Vec3 w = Vec3::Zero();
+    for (int d = 0; d < 3; ++d)
+      if (fixed[d]) w[d] = w_fixed[d];
+    if (nf == 0) return w;
+    Eigen::MatrixXd A(nf, nf);
+    Eigen::VectorXd r(nf);
+    for (int a = 0; a < nf; ++a) {
+      r[a] = L[free_idx[a]];
+      for (int d = 0; d < 3; ++d)
+        if (fixed[d]) r[a] -= I(free_idx[a], d) * w[d];
+      for (int c = 0; c < nf; ++c) A(a, c) = I(free_idx[a], free_idx[c]);
+    }
+    const Eigen::VectorXd x = A.completeOrthogonalDecomposition().solve(r);
+    for (int a = 0; a < nf; ++a) w[free_idx[a]] = x[a];
+    return w;
+  }
+
+  Vec3 body_acc(const Body& b, Real t) const {
+    Vec3 g = Vec3::Zero();
+    for (const auto& bl : m_.body_loads) {
+      if (bl.curve < 0) continue;
+      if (bl.part_set >= 0) {
+        const auto& ps = m_.part_sets[bl.part_set].parts;
+        bool hit = false;
+        for (Index p : b.parts) hit = hit || std::find(ps.begin(), ps.end(), p) != ps.end();
+        if (!hit) continue;
+      }
+      g[bl.axis] -= bl.sf * m_.curves[bl.curve].eval(t);
+    }
+    return g;
+  }
+
+  void fit_initial_velocity(Body& b) {
+    const auto& n = s_.nodes;
+    // least squares: v_i = v + w x r_i  ->  [I  -[r]x] [v; w] = v_i
+    Eigen::Matrix<Real, 6, 6> A = Eigen::Matrix<Real, 6, 6>::Zero();
+    Eigen::Matrix<Real, 6, 1> rhs = Eigen::Matrix<Real, 6, 1>::Zero();
+    bool any = false;
+    for (std::size_t k = 0; k < b.nodes.size(); ++k) {
+      const Vec3 r = b.rel0[k];
+      Eigen::Matrix<Real, 3, 6> J;
+      Mat3 rx;
+      rx << 0, -r[2], r[1], r[2], 0, -r[0], -r[1], r[0], 0;
+      J << Mat3::Identity(), -rx;
+      A += J.transpose() * J;
+      rhs += J.transpose() * n.v[b.nodes[k]];
+      any = any || n.v[b.nodes[k]].squaredNorm() > 0;
+    }
+    if (!any) return;
+    const Eigen::Matrix<Real, 6, 1> x = A.completeOrthogonalDecomposition().solve(rhs);
+    b.v = x.head<3>();
+    b.omega = x.tail<3>();
+  }
+
+  static void apply_constraints_initial(Body& b) {
+    for (int d = 0; d < 3; ++d) {
+      if (b.fix_t[d]) b.v[d] = 0;
+      if (b.fix_r[d]) b.omega[d] = 0;
+    }
+  }
+
+  void build() {
+    auto& n = s_.nodes;
+    const std::size_t np = m_.parts.size();
+    std::vector<Index> root(np);
+    std::iota(root.begin(), root.end(), Index{0});
+    auto find = [&](Index p) {
+      while (root[p] != p) p = root[p] = root[root[p]];
+      return p;
+    };
+    auto is_rigid = [&](Index p) {
+      const Index mi = m_.parts[p].material;
+      return mi >= 0 && m_.materials[mi].kind == model::MaterialKind::Rigid;
+    };
+    for (const auto& mg : m_.rigid_merges)
+      if (mg.master >= 0 && mg.slave >= 0 && is_rigid(mg.master) && is_rigid(mg.slave)) root[find(mg.slave)] = find(mg.master);
+    std::vector<Index> body_of_part(np, -1);
+    for (std::size_t p = 0; p < np; ++p) {
+      if (!is_rigid(static_cast<Index>(p))) continue;
+      const Index r = find(static_cast<Index>(p));
+      if (body_of_part[r] < 0) {
+        body_of_part[r] = static_cast<Index>(bodies_.size());
+        Body b;
+        b.id = m_.parts[r].id;
+        b.parts.push_back(r);
+        const auto& rp = std::get<kernels::material::RigidParams>(m_.materials[m_.parts[r].material].params);
+        if (rp.cmo > 0) {
+          b.fix_t = decode_dir_code(static_cast<int>(std::lround(rp.con1)));
+          b.fix_r = decode_dir_code(static_cast<int>(std::lround(rp.con2)));
+        } else if (rp.cmo < 0) {
+          // CON2 as the 6-digit mask "x y z rx ry rz" (global axes; CON1 = local system unsupported).
+          long mask = std::lround(rp.con2);
+          for (int d = 5; d >= 0; --d) {
+            const bool on = (mask % 10) != 0;
+            mask /= 10;
+            if (d < 3) b.fix_t[d] = on; else b.fix_r[d - 3] = on;
+          }
+        }
+        bodies_.push_back(b);
+      }
+      body_of_part[p] = body_of_part[r];
+      if (static_cast<Index>(p) != r) bodies_[body_of_part[p]].parts.push_back(static_cast<Index>(p));
+    }
+    element_moments_.assign(bodies_.size(), MassMoments{});
+    std::vector<std::vector<Index>> body_nodes(bodies_.size());
+    Real min_dt = kInfinity;
+    Id min_id = 0;
+    for (std::size_t e = 0; e < m_.solids.size(); ++e) {
+      const Index b = body_of_part[m_.solids.part[e]];
+      if (b < 0) continue;
+      const auto& mat = m_.materials[m_.parts[m_.solids.part[e]].material];
+      std::array<Vec3, 8> x;
+      for (int a = 0; a < 8; ++a) x[a] = m_.nodes.x[m_.solids.nodes[e][a]];
+      element_moments_[b] += hex_moments(x, mat.density);
+      for (Index g : m_.solids.nodes[e]) body_nodes[b].push_back(g);
+      frame_solids_.push_back(static_cast<Index>(e));
+      // LS-DYNA computes a time step for rigid elements too (from E, PR, RO).
+      const auto& rp = std::get<kernels::material::RigidParams>(mat.params);
+      if (rp.e > 0 && mat.density > 0) {
+        const Real nu = rp.pr;
+        const Real c = std::sqrt(rp.e * (1 - nu) / ((1 + nu) * (1 - 2 * nu) * mat.density));
+        Real lmin = kInfinity;
+        for (int a = 0; a < 8; ++a)
+          for (int bb = a + 1; bb < 8; ++bb) {
+            const Real l = (x[a] - x[bb]).norm();
+            if (l > 0) lmin = std::min(lmin, l);
+          }
+        if (lmin / c < min_dt) { min_dt = lmin / c; min_id = m_.solids.id[e]; }
+      }
+    }
+    for (std::size_t e = 0; e < m_.shells.size(); ++e) {
+      const Index pidx = m_.shells.part[e];
+      const Index b = body_of_part[pidx];
+      if (b < 0) continue;
+      const auto& part = m_.parts[pidx];
+      const auto& mat = m_.materials[part.material];
+      Real t = 0;
+      if (part.section >= 0)
+        if (const auto* ss = std::get_if<model::ShellSection>(&m_.sections[part.section].data)) t = ss->t[0];
+      const auto& te = m_.shells.thickness[e];
+      if (te[0] > 0) t = 0.25 * (te[0] + te[1] + te[2] + te[3]);
+      std::array<Vec3, 4> x;
+      for (int a = 0; a < 4; ++a) x[a] = m_.nodes.x[m_.shells.nodes[e][a]];
+      element_moments_[b] += quad_moments(x, mat.density, t);
+      for (Index g : m_.shells.nodes[e]) body_nodes[b].push_back(g);
+      frame_shells_.push_back(static_cast<Index>(e));
+    }
+    for (const auto& xn : m_.extra_nodes) {
+      if (xn.part < 0 || body_of_part[xn.part] < 0) continue;
+      for (Index g : xn.nodes) body_nodes[body_of_part[xn.part]].push_back(g);
+    }
+    for (const auto& nrb : m_.nodal_rigid_bodies) {
+      if (nrb.node_set < 0) continue;
+      Body b;
+      b.id = nrb.pid;
+      bodies_.push_back(b);
+      element_moments_.push_back({});
+      body_nodes.push_back(m_.node_sets[nrb.node_set].nodes);
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      auto& v = body_nodes[b];
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      for (Index g : v) {
+        if (n.flags[g] & state::kNodeRigid) continue;  // first body wins
+        n.flags[g] |= state::kNodeRigid;
+        bodies_[b].nodes.push_back(g);
+      }
+    }
+    for (const auto& pm : m_.prescribed_motions) {
+      if (pm.target != model::MotionTarget::RigidPart || pm.index < 0 || body_of_part[pm.index] < 0) continue;
+      Motion mo;
+      mo.dof = std::abs(pm.dof);
+      mo.vad = pm.vad;
+      mo.curve = pm.curve;
+      mo.sf = pm.sf;
+      mo.birth = pm.birth;
+      mo.death = pm.death;
+      mo.dir = pm.direction.norm() > 0 ? Vec3(pm.direction.normalized()) : Vec3::UnitX();
+      if (mo.curve < 0 || mo.dof < 1 || mo.dof > 8) continue;
+      bodies_[body_of_part[pm.index]].motions.push_back(mo);
+    }
+    dt_bound_ = {min_dt, min_id, "rigid"};
+  }
+
+  const model::Model& m_;
+  state::State& s_;
+  std::vector<Body> bodies_;
+  std::vector<MassMoments> element_moments_;
+  std::vector<Index> frame_solids_, frame_shells_;
+  state::DtBound dt_bound_;
+  std::string error_;
+};
+
+class RigidFactory final : public state::StageFactory {
+ public:
+  std::string_view name() const override { return "rigid"; }
+  bool needed_by(const model::Model& m) const override {
+    if (!m.nodal_rigid_bodies.empty()) return true;
+    for (const auto& p : m.parts)
+      if (p.material >= 0 && m.materials[p.material].kind == model::MaterialKind::Rigid) return true;
+    return false;
+  }
+  std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
+    std::vector<std::unique_ptr<state::Stage>> out;
+    out.push_back(std::make_unique<RigidBodyStage>(m, s));
+    return out;
+  }
+};
+
+}  // namespace
+
+void register_stages(state::StageRegistry& reg) { reg.add(std::make_unique<RigidFactory>()); }
+
+}  // namespace pontoon::rigid

@@ -1,0 +1,5 @@
+add_executable(test_engine test_engine.cpp)
+target_link_libraries(test_engine PRIVATE pontoon_engine pontoon_fem pontoon_rigid pontoon_model OpenMP::OpenMP_CXX GTest::gtest_main)
+target_include_directories(test_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+pontoon_set_warnings(test_engine)
+gtest_discover_tests(test_engine PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)

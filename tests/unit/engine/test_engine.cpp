@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Time loop: schedule selection, free motion, energy balance, determinism across threads.
+#include <Eigen/Dense>
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "engine/simulation.hpp"
+#include "fem/register.hpp"
+#include "rigid/register.hpp"
+#include "test_models.hpp"
+
+namespace pontoon {
+namespace {
+
+state::StageRegistry registry() {
+  state::StageRegistry r;
+  fem::register_stages(r);
+  rigid::register_stages(r);
+  return r;
+}
+
+bool has_stage(const engine::Simulation& s, std::string_view name) {
+  for (const auto& st : s.schedule().stages())
+    if (st->name() == name) return true;
+  return false;
+}
+
+model::Model elastic_block(int n, Real v0) {
+  model::Model m;
+  const Index p = testing::add_solid_part(m, 1, testing::elastic(7800, 2.1e11, 0.3));
+  testing::add_block(m, p, n, n, n, Vec3::Zero(), Vec3(0.1, 0.1, 0.1));
+  model::InitialVelocity iv;
+  iv.v = Vec3(v0, 0, 0);
+  m.initial_velocities.push_back(iv);
+  m.termination.endtim = 1e-3;
+  return m;
+}
+
+TEST(Schedule, OnlyNeededStagesAreCreated) {
+  const auto reg = registry();
+  {
+    model::Model m = elastic_block(2, 0);
+    engine::Simulation sim(m, reg);
+    EXPECT_TRUE(has_stage(sim, "solid_elements"));
+    EXPECT_FALSE(has_stage(sim, "rigid_bodies"));
+    EXPECT_FALSE(has_stage(sim, "body_loads"));
+    EXPECT_FALSE(has_stage(sim, "spc"));
+    EXPECT_NE(sim.schedule().describe().find("InternalForce"), std::string::npos);
+  }
+  {
+    model::Model m;
+    const Index p = testing::add_solid_part(m, 1, testing::rigid(1000, 1e9, 0.3));
+    testing::add_block(m, p, 1, 1, 1, Vec3::Zero(), Vec3(1, 1, 1));
+    m.termination.endtim = 1;
+    engine::Simulation sim(m, reg);
+    EXPECT_TRUE(has_stage(sim, "rigid_bodies"));
+    EXPECT_FALSE(has_stage(sim, "solid_elements"));
+  }
+}
+
+TEST(Engine, UniformTranslationIsExactAndConservesEnergy) {
+  const auto reg = registry();
+  model::Model m = elastic_block(3, 5.0);
+  m.termination.endcyc = 50;
+  m.termination.endtim = 0;
+  engine::Simulation sim(m, reg);
+  engine::NullSink sink;
+  const auto r = sim.run(sink);
+  ASSERT_TRUE(r.normal()) << r.message;
+  EXPECT_EQ(r.reason, engine::Termination::EndCycle);
+  const auto& n = sim.state().nodes;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    EXPECT_NEAR(n.x[i][0], n.x0[i][0] + 5.0 * sim.time(), 1e-12);
+    EXPECT_DOUBLE_EQ(n.v[i][0], 5.0);
+  }
+  const Real mass = 7800 * 1e-3;
+  EXPECT_NEAR(sim.global().kinetic, 0.5 * mass * 25.0, 1e-9 * 0.5 * mass * 25.0);
+  EXPECT_NEAR(sim.global().internal, 0.0, 1e-12);
+  EXPECT_NEAR(sim.global().energy_ratio, 1.0, 1e-12);
+}
+
+TEST(Engine, TimeStepIsTssfacTimesElementBound) {
+  const auto reg = registry();
+  model::Model m = elastic_block(2, 0);
+  m.termination.endcyc = 2;
+  engine::Simulation sim(m, reg);
+  ASSERT_TRUE(sim.step());
+  // cube of side h = 0.05: L = V / A_max = h; c = sqrt((lambda + 2G) / rho)
+  const Real e = 2.1e11, nu = 0.3, rho = 7800;
+  const Real c = std::sqrt(e * (1 - nu) / ((1 + nu) * (1 - 2 * nu) * rho));
+  EXPECT_NEAR(sim.dt(), 0.9 * 0.05 / c, 1e-12 * 0.05 / c);
+  EXPECT_EQ(sim.global().dt_element_kind, "solid");
+}
+
+TEST(Engine, ErrorWithoutTermination) {
+  const auto reg = registry();
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = 0;
+  engine::Simulation sim(m, reg);
+  engine::NullSink sink;
+  const auto r = sim.run(sink);
+  EXPECT_TRUE(r.error());
+  EXPECT_NE(r.message.find("ENDTIM"), std::string::npos);
+}
+
+/// A vibrating block: one face compressed initially by a velocity pulse, free elsewhere.
+model::Model vibrating_block(int n) {
+  model::Model m;
+  const Index p = testing::add_solid_part(m, 1, testing::elastic(7800, 2.1e11, 0.3));
+  const auto nodes = testing::add_block(m, p, n, n, n, Vec3::Zero(), Vec3(0.1, 0.1, 0.1));
+  for (Index i : nodes) {
+    const Vec3 x = m.nodes.x[i];
+    model::InitialNodeVelocity v;
+    v.node = i;
+    v.v = Vec3(std::sin(31.4 * x[0]) * 2.0, std::cos(17.0 * x[2]) * 1.0, x[1] * 10.0);
+    m.initial_node_velocities.push_back(v);
+  }
+  m.termination.endcyc = 300;
+  return m;
+}
+
+TEST(Engine, BitIdenticalForOneAndTwoThreads) {
+  const auto reg = registry();
+  const model::Model m = vibrating_block(8);
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    engine::Simulation sim(m, reg);
+    engine::NullSink sink;
+    sim.run(sink);
+    return std::make_pair(sim.state().nodes.x, sim.global());
+  };
+  const auto a = run(1);
+  const auto b = run(2);
+  omp_set_num_threads(2);
+  ASSERT_EQ(a.first.size(), b.first.size());
+  for (std::size_t i = 0; i < a.first.size(); ++i)
+    for (int d = 0; d < 3; ++d) ASSERT_EQ(a.first[i][d], b.first[i][d]) << "node " << i;
+  EXPECT_EQ(a.second.kinetic, b.second.kinetic);
+  EXPECT_EQ(a.second.internal, b.second.internal);
+  EXPECT_EQ(a.second.hourglass, b.second.hourglass);
+}
+
+}  // namespace
+}  // namespace pontoon

@@ -1,0 +1,5 @@
+add_executable(test_rigid test_rigid.cpp)
+target_link_libraries(test_rigid PRIVATE pontoon_engine pontoon_fem pontoon_rigid pontoon_model GTest::gtest_main)
+target_include_directories(test_rigid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../engine)
+pontoon_set_warnings(test_rigid)
+gtest_discover_tests(test_rigid PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=passive DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,20 @@
+# FE verification decks (decks/verification) against exact or published answers. Each test < 30 s.
+add_executable(test_verification test_verification.cpp)
+target_link_libraries(test_verification PRIVATE pontoon_engine pontoon_fem pontoon_rigid pontoon_model pontoon_keyword
+                      pontoon_kernels GTest::gtest_main)
+target_compile_definitions(test_verification PRIVATE PONTOON_VERIFICATION_DECKS="${PROJECT_SOURCE_DIR}/decks/verification")
+pontoon_set_warnings(test_verification)
+# One thread: the decks are small, and on a shared machine OpenMP barriers cost more than they save.
+gtest_discover_tests(test_verification PROPERTIES LABELS verification TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The same decks through the command line: exit status 0 and the output files a reader opens.
+if(TARGET pontoon)
+  foreach(deck rigid_throw eos_gruneisen_hertel patch_uniaxial_strain)
+    add_test(NAME verification_cli_${deck}
+             COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+                     $<TARGET_FILE:pontoon> run ${PROJECT_SOURCE_DIR}/decks/verification/${deck}/${deck}.k
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/cli_${deck} --quiet)
+    set_tests_properties(verification_cli_${deck} PROPERTIES LABELS verification TIMEOUT 60)
+  endforeach()
+endif()
