@@ -11,6 +11,7 @@ endif()
 
 option(PONTOON_NATIVE "Tune for the build machine (-march=native); off by default so binaries run on any x86-64" OFF)
 option(PONTOON_BUILD_TESTS "Build the test suite" ON)
+option(PONTOON_SLOW_TESTS "Also register the long validation runs (label slow; see docs/testing.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake)
 include(pontoon_warnings)

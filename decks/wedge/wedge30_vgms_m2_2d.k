@@ -32,8 +32,8 @@ $           square packing, pitch 2 x 2 mm (x, y), mass 0.004
 $ particles: 44160 in all
 $ SPH planes: *BOUNDARY_SPH_SYMMETRY_PLANE at x = 0 (keel plane), x = 0.36 (tank
 $             wall), bottom
-$ gravity:  9.81 m/s^2 downwards (*LOAD_BODY_Y); the water starts without
-$           hydrostatic pressure
+$ gravity:  9.81 m/s^2 downwards (*LOAD_BODY_Y); the water starts in hydrostatic
+$           equilibrium (IHYDRO = 1)
 $ compare:  force per metre of the whole wedge = 2 x (sum of the rcforc vertical
 $           forces on the wedge);
 $           penetration = downward displacement of the wedge (rbdout);
@@ -59,6 +59,8 @@ $#    ncbs     boxid        dt      idim   nmneigh      form     start      maxv
          1              1.0e20         2       150         0       0.0    1.0e15
 $#    cont     deriv       ini     ishow     ierod     icont     iavis     isymp
          0         0         0         0         0         0         0       100
+$#    ithk     istab        ql    ihydro
+         0         0      0.01         1
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
     1.0e-5         1         0         1

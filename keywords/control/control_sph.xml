@@ -24,7 +24,7 @@
     <field name="ITHK" type="int" width="10" default="0" allowed="0 1"/>
     <field name="ISTAB" type="int" width="10" default="0"/>
     <field name="QL" type="real" width="10" default="0.01"/>
-    <unused width="10"/>
+    <field name="IHYDRO" type="int" width="10" default="0" allowed="0 1" doc="Pontoon extension in columns LS-DYNA leaves unused: 1 starts the particles in hydrostatic equilibrium under the body loads (docs/sph.md)"/>
     <field name="SPHSORT" type="int" width="10" default="0"/>
     <field name="ISHIFT" type="int" width="10" default="0"/>
   </card>

@@ -664,7 +664,7 @@ class DeckWriter:
             planes += ", y = 0 and y = %.6g (slice planes)" % m.thickness
         lines.append("SPH planes: *BOUNDARY_SPH_SYMMETRY_PLANE at " + planes)
         lines.append("gravity:  %s" % ("%g m/s^2 downwards (*LOAD_BODY_%s); the water starts "
-                                      "without hydrostatic pressure" % (GRAVITY, "Z" if m.dim == 3
+                                      "in hydrostatic equilibrium (IHYDRO = 1)" % (GRAVITY, "Z" if m.dim == 3
                                                                         else "Y")
                                       if m.gravity else "off"))
         ref = ["tools/water_entry", "--deadrise", "%g" % m.deadrise]
@@ -731,6 +731,10 @@ class DeckWriter:
                [1, None, 1.0e20, m.dim, 150, 0, 0.0, 1.0e15])
         d.card(["CONT", "DERIV", "INI", "ISHOW", "IEROD", "ICONT", "IAVIS", "ISYMP"],
                [0, 0, 0, 0, 0, 0, 0, 100])
+        if m.gravity:
+            # IHYDRO (columns 31-40, unused by LS-DYNA): start the bath in hydrostatic
+            # equilibrium under the body load instead of letting it settle (docs/sph.md).
+            d.card(["ITHK", "ISTAB", "QL", "IHYDRO"], [0, 0, 0.01, 1])
         for name in ("GLSTAT", "MATSUM", "RCFORC", "RBDOUT"):
             d.keyword("DATABASE_" + name)
             d.card(["DT", "BINARY", "LCUR", "IOOPT"], [1.0e-5, 1, 0, 1])

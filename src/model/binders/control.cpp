@@ -85,6 +85,7 @@ void bind_control_sph(BuildContext& ctx, const Record& rec) {
   s.ql = zdef(r.r("QL", 0.01), 0.01);
   s.sphsort = ii(r, "SPHSORT");
   s.ishift = ii(r, "ISHIFT");
+  s.ihydro = ii(r, "IHYDRO");
   if (s.idim != 3 && s.idim != 2 && s.idim != -2)
     ctx.error(rec, r.line("IDIM"), "IDIM", fmt::format("IDIM = {} must be 3, 2 or -2", s.idim));
   const Id boxid = r.i("BOXID");

@@ -10,4 +10,6 @@ add_executable(test_sph
 )
 target_link_libraries(test_sph PRIVATE pontoon_sph GTest::gtest_main)
 gtest_discover_tests(test_sph TEST_FILTER "-*Slow*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(test_sph TEST_FILTER "*Slow*" TEST_PREFIX "slow." PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+if(PONTOON_SLOW_TESTS)
+  gtest_discover_tests(test_sph TEST_FILTER "*Slow*" TEST_PREFIX "slow." PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+endif()
