@@ -17,7 +17,7 @@
     <field name="K" type="real" width="10" doc="not used"/>
   </card>
   <card name="efunc" when="E &lt; 0">
-    <field name="EFUNC" type="string" width="10"/>
+    <field name="EFUNC" type="string" width="10" default="P"/>
     <field name="CNVT" type="real" width="10" default="0.001"/>
     <field name="ITERLM" type="int" width="10" default="3"/>
   </card>

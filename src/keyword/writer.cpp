@@ -3,6 +3,7 @@
 /// @brief Normalised keyword output in fixed, long, i10 or comma free format.
 #include "keyword/writer.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fmt/format.h>
@@ -48,6 +49,25 @@ bool is_directive_free(const CardSchema& c) {
   for (const auto& f : c.fields)
     if (!f.unused && f.type != FieldType::String) return true;
   return false;
+}
+
+/// The text a card's data line must start with when the card is recognised by its text
+/// (`when="NEXT_LINE_STARTS_WITH('&')"`: the second _MPP contact card); "" for other cards.
+/// The marker sits in the card's leading <unused> columns, which hold no value to write.
+std::string line_marker(const CardSchema& c) {
+  if (!c.when || c.fields.empty() || !c.fields[0].unused) return {};
+  std::string up = c.when_text;
+  for (char& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string key = "NEXT_LINE_STARTS_WITH";
+  std::size_t p = up.find(key);
+  if (p == std::string::npos) return {};
+  p = c.when_text.find_first_of("'\"", p + key.size());
+  if (p == std::string::npos) return {};
+  std::size_t e = c.when_text.find(c.when_text[p], p + 1);
+  if (e == std::string::npos) return {};
+  std::string m = c.when_text.substr(p + 1, e - p - 1);
+  if (static_cast<int>(m.size()) > c.fields[0].width) return {};
+  return m;
 }
 
 }  // namespace
@@ -139,6 +159,8 @@ void write_card_fixed(const Deck& deck, const Record& rec, const Card& card, For
       line += t;
     }
   }
+  const std::string m = line_marker(c);
+  if (!m.empty()) line.replace(0, m.size(), m);  // the leading gap is at least as wide
 }
 
 /// Comma line for the card, or "" if the card cannot be written in free format.
@@ -156,6 +178,8 @@ std::string card_free(const Deck& deck, const Record& rec, const Card& card) {
     if (t.find(',') != std::string::npos && k + 1 != c.fields.size()) return {};
     slots.push_back(std::move(t));
   }
+  const std::string m = line_marker(c);
+  if (!m.empty()) slots[0] = m;  // the leading gap
   while (!slots.empty() && slots.back().empty()) slots.pop_back();
   std::string line;
   for (std::size_t k = 0; k < slots.size(); ++k) {
