@@ -46,7 +46,7 @@ Simulation::Simulation(const model::Model& m, const state::StageRegistry& regist
   f_int_.assign(state_.nodes.size(), Vec3::Zero());
   f_ext_prev_.assign(state_.nodes.size(), Vec3::Zero());
   const std::size_t nblocks = (state_.nodes.size() + kNodeBlock - 1) / kNodeBlock;
-  block_sums_.assign(nblocks * 2, 0.0);
+  block_sums_.assign(nblocks * 3, 0.0);
   block_vec_.assign(nblocks, Vec3::Zero());
   part_internal_.assign(m.parts.size(), 0.0);
   part_hourglass_.assign(m.parts.size(), 0.0);
@@ -225,20 +225,19 @@ bool Simulation::step(OutputSink* sink) {
       w += (0.5 * dtp) * (fe + f_ext_prev_[i]).dot(vold);
       f_ext_prev_[i] = fe;
     }
-    block_sums_[2 * b] = ke;
-    block_sums_[2 * b + 1] = w;
+    block_sums_[3 * b] = ke;
+    block_sums_[3 * b + 1] = w;
+    block_sums_[3 * b + 2] = mass;
     block_vec_[b] = mom;
-    (void)mass;
   }
   Real ke = 0, w = 0, mass = 0;
   Vec3 mom = Vec3::Zero();
   for (std::int64_t b = 0; b < nblocks; ++b) {
-    ke += block_sums_[2 * b];
-    w += block_sums_[2 * b + 1];
+    ke += block_sums_[3 * b];
+    w += block_sums_[3 * b + 1];
+    mass += block_sums_[3 * b + 2];  // non-rigid nodes with mass, summed in the parallel pass
     mom += block_vec_[b];
   }
-  for (std::int64_t i = 0; i < nn; ++i)
-    if (!(n.flags[i] & state::kNodeRigid)) mass += n.mass[i];
   external_work_ += w;
   global_ = state::GlobalSummary{};
   global_.kinetic = ke;

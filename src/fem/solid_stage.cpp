@@ -10,11 +10,15 @@
 /// to t^n with D dt^{n-1/2}, and the nodal forces use the geometry x^n.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "fem/register.hpp"
+#include "fem/solid_batch.hpp"
 #include "fem/solid_groups.hpp"
 #include "kernels/element/bulk_viscosity.hpp"
 #include "kernels/element/hex8.hpp"
@@ -36,6 +40,19 @@
 namespace pontoon::fem {
 
 namespace {
+/// Batch kernel on unless PONTOON_SOLID_SCALAR is set to a non-empty value other than "0"
+/// (reference path for comparisons and benchmarks).
+bool batch_default() {
+  const char* v = std::getenv("PONTOON_SOLID_SCALAR");
+  return !(v && *v && std::string_view(v) != "0");
+}
+std::atomic<bool> g_batch_path{batch_default()};
+}  // namespace
+
+void set_solid_batch_path(bool on) { g_batch_path.store(on); }
+bool solid_batch_path() { return g_batch_path.load(); }
+
+namespace {
 
 namespace ke = kernels::element;
 namespace km = kernels::material;
@@ -51,6 +68,7 @@ struct BatchStats {
   Index non_finite = -1;
   Real eroded_internal = 0;
   int newly_eroded = 0;
+  Real internal = 0, hourglass = 0;  ///< energies of the batch's non-eroded elements after the cycle
 };
 
 struct PointResult {
@@ -103,6 +121,8 @@ class SolidStage final : public state::Stage {
     }
     const Index nb = batch_count();
     stats_.assign(static_cast<std::size_t>(nb), {});
+    lq_.resize(es_.size());
+    for (std::size_t e = 0; e < es_.size(); ++e) lq_[e] = std::cbrt(es_.volume[e]);
   }
 
   std::string_view name() const override { return "solid_elements"; }
@@ -141,18 +161,30 @@ class SolidStage final : public state::Stage {
     }
     gather_forces();
     reduce_stats(ctx);
+    have_batch_energy_ = true;
   }
 
   state::DtBound stable_dt(const state::StepContext&) const override { return bound_; }
 
   void tally_energy(state::EnergyTally& e) const override {
+    Index batch0 = 0;
     for (const auto& g : groups_) {
       Real ie = 0, hg = 0;
-      for (Index k = g.first; k < g.first + g.count; ++k) {
-        if (es_.eroded[k]) continue;
-        ie += es_.internal_energy[k];
-        hg += es_.hourglass_energy[k];
+      const Index nb = (g.count + kBatch - 1) / kBatch;
+      if (have_batch_energy_) {
+        // per-batch sums of the last run(), in batch order (independent of the thread count)
+        for (Index b = batch0; b < batch0 + nb; ++b) {
+          ie += stats_[b].internal;
+          hg += stats_[b].hourglass;
+        }
+      } else {
+        for (Index k = g.first; k < g.first + g.count; ++k) {
+          if (es_.eroded[k]) continue;
+          ie += es_.internal_energy[k];
+          hg += es_.hourglass_energy[k];
+        }
       }
+      batch0 += nb;
       e.internal += ie;
       e.hourglass += hg;
       if (e.part_internal) (*e.part_internal)[g.part] += ie;
@@ -368,11 +400,35 @@ class SolidStage final : public state::Stage {
     const auto& nx = s_.nodes.x;
     const auto& nv = s_.nodes.v;
     constexpr bool kNull = M == SolidMaterial::NullLinearPolynomial || M == SolidMaterial::NullGruneisen;
+    // Lane-major batch kernel: ELFORM 1 elastic with a supported hourglass form, after the first
+    // cycle (the scalar path below handles dt = 0, eroded elements and everything else).
+    const bool batch = g_batch_path.load(std::memory_order_relaxed) && dtp > 0 && g.ihq >= 0 && g.ihq <= 5;
+    Hex8BatchParams bp;
+    if constexpr (M == SolidMaterial::Elastic && Elform == 1) {
+      const km::ElasticModuli em = km::elastic_moduli(g.elastic.e, g.elastic.pr);
+      bp.dt = dtp;
+      bp.lambda = em.lambda;
+      bp.g = em.g;
+      bp.modulus = modulus;
+      bp.rho0 = g.rho0;
+      bp.q1 = g.q1;
+      bp.q2 = g.q2;
+      bp.qm = g.qm;
+      bp.ihq = g.ihq == 0 ? 1 : g.ihq;
+    }
 #pragma omp parallel for schedule(dynamic, 1) if (nb > 1)
     for (Index b = 0; b < nb; ++b) {
       BatchStats st;
       const Index e0 = g.first + b * kBatch;
       const Index e1 = std::min(g.first + g.count, e0 + kBatch);
+      if constexpr (M == SolidMaterial::Elastic && Elform == 1) {
+        if (batch && batch_lanes_ok(e0, e1)) {
+          run_batch_elastic(bp, e0, e1, st);
+          batch_energy(e0, e1, st);
+          stats_[batch0 + b] = st;
+          continue;
+        }
+      }
       for (Index e = e0; e < e1; ++e) {
         Hex8Nodal& fe = es_.force[e];
         if (es_.eroded[e]) {
@@ -545,12 +601,110 @@ class SolidStage final : public state::Stage {
           st.dt_elem = e;
         }
       }
+      batch_energy(e0, e1, st);
       stats_[batch0 + b] = st;
+    }
+  }
+
+  /// Energies of the batch's elements (summed here, while they are in cache, so that
+  /// tally_energy() only adds one number per batch).
+  void batch_energy(Index e0, Index e1, BatchStats& st) const {
+    Real ie = 0, hg = 0;
+    for (Index e = e0; e < e1; ++e) {
+      if (es_.eroded[e]) continue;
+      ie += es_.internal_energy[e];
+      hg += es_.hourglass_energy[e];
+    }
+    st.internal = ie;
+    st.hourglass = hg;
+  }
+
+  bool batch_lanes_ok(Index e0, Index e1) const {
+    bool ok = true;
+    for (Index e = e0; e < e1; ++e) ok = ok && !es_.eroded[e];
+    return ok;
+  }
+
+  /// ELFORM 1 *MAT_ELASTIC elements [e0, e1) through the lane-major kernel: gather, kernel,
+  /// scatter into the element state and force buffers; same results as the scalar path.
+  void run_batch_elastic(const Hex8BatchParams& bp, Index e0, Index e1, BatchStats& st) {
+    Hex8Lanes L;  // uninitialised scratch on the thread's stack
+    const int n = static_cast<int>(e1 - e0);
+    const auto& nx = s_.nodes.x;
+    const auto& nv = s_.nodes.v;
+    const bool stiff = bp.ihq == 4 || bp.ihq == 5;
+    for (int l = 0; l < n; ++l) {
+      const Index e = e0 + l;
+      const auto& conn = es_.nodes[e];
+      for (int a = 0; a < 8; ++a) {
+        const Real* px = nx[conn[a]].data();
+        const Real* pv = nv[conn[a]].data();
+        L.x[0][a][l] = px[0];
+        L.x[1][a][l] = px[1];
+        L.x[2][a][l] = px[2];
+        L.v[0][a][l] = pv[0];
+        L.v[1][a][l] = pv[1];
+        L.v[2][a][l] = pv[2];
+      }
+      const Real* sg = es_.sigma[es_.sigma_offset[e]].data();
+      for (int c = 0; c < 6; ++c) L.sig[c][l] = sg[c];
+      L.vol_old[l] = es_.volume[e];
+      L.vol0[l] = es_.volume0[e];
+      L.q_old[l] = es_.q[e];
+      L.lq[l] = lq_[e];
+      if (stiff) {
+        const Real* h = es_.q_hg[e].data();  // column-major 3x4
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i) L.qhg[i][m][l] = h[m * 3 + i];
+      }
+    }
+    hex8_elastic_batch_kinematics(bp, n, L);
+    for (int l = 0; l < n; ++l) {
+      const Real r = L.lq_ratio[l];
+      if (!(r > 0.97 && r < 1.03) && L.vol[l] > 0) L.lq[l] = std::cbrt(L.vol[l]);
+    }
+    hex8_elastic_batch_forces(bp, n, L);
+    for (int l = 0; l < n; ++l) {
+      const Index e = e0 + l;
+      Hex8Nodal& fe = es_.force[e];
+      const Real vol = L.vol[l];
+      if (!(vol > 0)) {
+        if (st.negative_volume < 0) st.negative_volume = e;
+        fe.setZero();
+        continue;
+      }
+      Real* sg = es_.sigma[es_.sigma_offset[e]].data();
+      for (int c = 0; c < 6; ++c) sg[c] = L.sig[c][l];
+      es_.q[e] = L.q[l];
+      es_.internal_energy[e] += L.de[l];
+      es_.pressure[e] = -(sg[0] + sg[1] + sg[2]) / 3;
+      es_.volume[e] = vol;
+      lq_[e] = L.lq[l];
+      es_.hourglass_energy[e] += L.dehg[l];
+      if (stiff) {
+        Real* h = es_.q_hg[e].data();
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i) h[m * 3 + i] = L.qhg[i][m][l];
+      }
+      Real* f = fe.data();  // column-major 3x8
+      for (int a = 0; a < 8; ++a) {
+        f[a * 3 + 0] = L.f[0][a][l];
+        f[a * 3 + 1] = L.f[1][a][l];
+        f[a * 3 + 2] = L.f[2][a][l];
+      }
+      if (!(L.finite[l] == 0) && st.non_finite < 0) st.non_finite = e;
+      const Real dte = L.dt[l];
+      es_.dt[e] = dte;
+      if (dte < st.dt) {
+        st.dt = dte;
+        st.dt_elem = e;
+      }
     }
   }
 
   const model::Model& m_;
   state::State& s_;
+  std::vector<Real> lq_;  ///< cube root of the element volume (guess for the batch kernel)
   std::vector<SolidGroup> groups_;
   SolidElementState es_;
   std::vector<Real> modulus_;
@@ -562,6 +716,7 @@ class SolidStage final : public state::Stage {
   state::DtBound bound_;
   Index negative_volume_ = -1, non_finite_ = -1;
   Real eroded_internal_ = 0;
+  bool have_batch_energy_ = false;  ///< stats_ hold the element energies of the last run()
 };
 
 class SolidFactory final : public state::StageFactory {
