@@ -60,8 +60,13 @@ int cmd_check(int argc, char** argv) {
   if (!one_deck(argc, argv, "pontoon check DECK [--json] [--strict]", path)) return 2;
 
   Diagnostics diag;
-  keyword::Deck deck = load_deck(path, diag, strict);
-  model::Model m = model::build_model(deck, diag);
+  // The deck and the model of a big input hold hundreds of MB in many blocks; `check` ends right
+  // after printing, so they are left to the operating system instead of being destroyed piece by
+  // piece (a measurable part of the run time on million-line decks, docs/performance.md).
+  auto* deck_owner = new keyword::Deck(load_deck(path, diag, strict));
+  const keyword::Deck& deck = *deck_owner;
+  auto* model_owner = new model::Model(model::build_model(deck, diag));
+  model::Model& m = *model_owner;
   if (strict) diag.promote_warnings();
   const bool ok = !diag.has_errors();
 
