@@ -172,14 +172,21 @@ int cmd_run(int argc, char** argv) {
   try {
     r = sim->run(*sink, opt);
   } catch (const std::exception& e) {
+#ifdef PONTOON_HAVE_IO_SINK
+    if (log) log->error_termination(e.what());
+#endif
     sink->close();
     fmt::print(stderr, "pontoon run: error termination: {}\n", e.what());
     return 1;
   }
+  const bool interrupted = r.reason == engine::Termination::Interrupted;
 #ifdef PONTOON_HAVE_IO_SINK
   if (log) {
     log->timing(sim->timing());
     if (r.error()) log->error_termination(fmt::format("{}: {}", engine::termination_name(r.reason), r.message));
+    else if (interrupted)
+      log->error_termination(fmt::format("interrupted by a signal at cycle {} (t = {:.6e}); the final state was written",
+                                         r.cycles, r.time));
     else log->normal_termination(r.cycles, r.time);
   }
 #endif
@@ -201,6 +208,9 @@ int cmd_run(int argc, char** argv) {
     fmt::print(stderr, "pontoon run: {}: {}\n", engine::termination_name(r.reason), r.message);
     return 1;
   }
+  // An interrupted run is not a normal termination: scripts see a non-zero status (the shell's
+  // 128 + SIGINT convention) while every file written so far stays readable.
+  if (interrupted) return 130;
   return 0;
 }
 

@@ -21,3 +21,9 @@ set_tests_properties(cli_keywords_doc PROPERTIES LABELS cli ENVIRONMENT "${_env}
 # Every keyword marked support="simulated" has a binder in the model.
 add_test(NAME cli_keywords_bound COMMAND $<TARGET_FILE:pontoon> keywords --check-binders)
 set_tests_properties(cli_keywords_bound PROPERTIES LABELS cli ENVIRONMENT "${_env}")
+
+# SIGINT during a run: final state written, files readable, non-zero status, d3hsp says so.
+add_test(NAME cli_run_interrupt
+  COMMAND ${Python3_EXECUTABLE} ${_cli}/interrupt_test.py $<TARGET_FILE:pontoon>
+          ${PROJECT_SOURCE_DIR}/decks/verification/taylor_bar/taylor_bar.k)
+set_tests_properties(cli_run_interrupt PROPERTIES LABELS cli TIMEOUT 180 ENVIRONMENT "${_env}")
