@@ -23,28 +23,7 @@ def run(args):
     return subprocess.run([TOOL] + args, capture_output=True, text=True)
 
 
-def load_tool(path, name):
-    """A tool script as a module, to call its main() in this process."""
-    import importlib.machinery
-    import importlib.util
-    loader = importlib.machinery.SourceFileLoader(name, path)
-    spec = importlib.util.spec_from_loader(name, loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
-
-
-def run_main(module, args):
-    """(exit status, stdout, stderr) of module.main(args)."""
-    import contextlib
-    import io
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
-        try:
-            status = module.main(args)
-        except SystemExit as exc:
-            status = exc.code
-    return status, out.getvalue(), err.getvalue()
+from tool_loader import load_tool, run_main  # noqa: E402,F401
 
 
 class Study(unittest.TestCase):
