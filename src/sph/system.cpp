@@ -120,6 +120,15 @@ struct System::Impl {
   std::vector<Real> aa, aa_new, ren_c;
   std::vector<std::uint32_t> band;
   std::vector<std::uint8_t> inset;  ///< 1 for storage entries in the solve set (ghosts: their source's)
+  /// The band-band pairs of one slab, row by row in storage order: rows row[r] with their pairs
+  /// [row_end[r-1], row_end[r]) of neighbour j and kernel value W_ij (built once per step by
+  /// interface_solve, used by its sweeps and by the FORM 0 band force pass).
+  struct BandPairs {
+    std::vector<std::uint32_t> row, row_end, j;
+    std::vector<Real> w;
+    void clear() { row.clear(); row_end.clear(); j.clear(); w.clear(); }
+  };
+  std::vector<BandPairs> band_pairs;  ///< one per slab
   /// SIMD pair loops: (x, y, z, h) and (vx, vy, vz, m) of every storage entry, 4 doubles each,
   /// packed by the forces pass (v again before the density pass).
   std::vector<Real> xh, vm, acc;
@@ -709,11 +718,17 @@ template <class Body>
 void for_each_slab(const std::vector<std::uint32_t>& slab_begin, const std::vector<std::uint32_t> (&colour)[2],
                    const Body& body, bool parallel = true) {
   // parallel = false runs the same slabs in the same order on one thread: the sums are the same.
+  // A body taking (b, e, slab) is also given the slab's index.
   for (int c = 0; c < 2; ++c) {
     const std::uint32_t* sl = colour[c].data();
     const auto ns = static_cast<std::int64_t>(colour[c].size());
 #pragma omp parallel for schedule(dynamic, 1) if (parallel)
-    for (std::int64_t s = 0; s < ns; ++s) body(slab_begin[sl[s]], slab_begin[sl[s] + 1]);
+    for (std::int64_t s = 0; s < ns; ++s) {
+      if constexpr (std::is_invocable_v<const Body&, std::uint32_t, std::uint32_t, std::uint32_t>)
+        body(slab_begin[sl[s]], slab_begin[sl[s] + 1], sl[s]);
+      else
+        body(slab_begin[sl[s]], slab_begin[sl[s] + 1]);
+    }
   }
 }
 
@@ -747,21 +762,19 @@ inline bool band_pair(const Real* X, const Real* H, std::uint32_t i, std::uint32
 
 /// Interface-band share of the pressure term under FORM 0: the pairs with both ends in the band
 /// add -coef_p (a_i - a_j) W_ij to G_ij (see interact_k). Run after a pass with the plain grad W
-/// (the AVX-512 loops), it gives the same sums as the fused scalar loop up to rounding; rows
-/// outside the band are skipped, so its cost is the band's.
-template <int D, class K>
-void band_force_rows(const PairArrays& a, const Real* AA, const std::uint8_t* SF, Real* T, std::uint32_t b,
-                     std::uint32_t e, Real kappa2, Real pw_mean, Real pw_max) {
-  const Real *X = a.x, *M = a.m, *RHO = a.rho, *PR = a.p, *H = a.h;
-  for (std::uint32_t i = b; i < e; ++i) {
-    if (!SF[i]) continue;
-    const Real hi = H[i], pi = PR[i], mi = M[i], inv_rhoi = 1 / RHO[i];
+/// (the AVX-512 loops), it gives the same sums as the fused scalar loop up to rounding; it walks
+/// the slab's band pairs of interface_solve, so its cost is the band's.
+template <int D, class BP>
+void band_force_rows(const PairArrays& a, const Real* AA, const BP& bp, Real* T) {
+  const Real *M = a.m, *RHO = a.rho, *PR = a.p;
+  std::uint32_t k = 0;
+  for (std::size_t r = 0; r < bp.row.size(); ++r) {
+    const std::uint32_t i = bp.row[r];
+    const Real pi = PR[i], mi = M[i], inv_rhoi = 1 / RHO[i];
     Real cx = 0, cy = 0, cz = 0;
-    for (std::uint32_t k = a.nbb[i]; k < a.nbb[i + 1]; ++k) {
-      const std::uint32_t j = a.nb[k];
-      Real r, hij;
-      if (!SF[j] || !band_pair<D>(X, H, i, j, hi, kappa2, pw_mean, pw_max, r, hij)) continue;
-      const Real s = mi * M[j] * (pi + PR[j]) * inv_rhoi / RHO[j] * K::w(r, hij);
+    for (; k < bp.row_end[r]; ++k) {
+      const std::uint32_t j = bp.j[k];
+      const Real s = mi * M[j] * (pi + PR[j]) * inv_rhoi / RHO[j] * bp.w[k];
       const Real ux = s * (AA[3 * i] - AA[3 * j]), uy = s * (AA[3 * i + 1] - AA[3 * j + 1]);
       const Real uz = D == 3 ? s * (AA[3 * i + 2] - AA[3 * j + 2]) : 0;
       cx += ux; cy += uy; cz += uz;
@@ -1059,40 +1072,29 @@ void System::interface_solve() {
   const std::uint8_t* const DRIVEN = P.driven.data();
   Real* const GS0 = I.gam.data();
   std::uint8_t* const MIX0 = I.mixed.data();
-  // 1. Gamma, S and the band.
+  // 1. The band: particles with a neighbour of another h0 within the support. Pairs of one h0
+  // (nearly all) are passed over after one comparison.
   for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t b, std::uint32_t e) {
     const PairArrays a = arr;
-    const Real *X = a.x, *M = a.m, *RHO = a.rho, *H = a.h;
+    const Real *X = a.x, *H = a.h;
     const std::uint32_t *NB = a.nb, *NBB = a.nbb;
     const std::uint32_t n = a.n;
-    Real* const GS = GS0;
     std::uint8_t* const MIX = MIX0;
     for (std::uint32_t i = b; i < e; ++i) {
-      const Real hi = H[i], voli = M[i] / RHO[i], h0i = H0[PART[i]];
-      Real gx = 0, gy = 0, gz = 0;
+      const Real hi = H[i], h0i = H0[PART[i]];
       std::uint8_t mix = 0;
       for (std::uint32_t k = NBB[i]; k < NBB[i + 1]; ++k) {
         const std::uint32_t j = NB[k];
+        // Bound (driven) particles never join the band.
+        if (H0[PART[j]] == h0i || DRIVEN[i] || DRIVEN[j]) continue;
         const Real dx = X[3 * i] - X[3 * j], dy = X[3 * i + 1] - X[3 * j + 1];
         const Real dz = D == 3 ? X[3 * i + 2] - X[3 * j + 2] : 0;
         const Real r2 = dx * dx + dy * dy + dz * dz;
         const Real hij = pw_mean * (hi + H[j]) + pw_max * std::max(hi, H[j]);
         if (r2 >= kappa2 * hij * hij) continue;
-        const Real r = std::sqrt(r2);
-        const Real fk = K::f_fast(r, 1 / hij);
-        const Real vj = M[j] / RHO[j];
-        gx += vj * fk * dx; gy += vj * fk * dy; gz += vj * fk * dz;
-        // Bound (driven) particles never join the band.
-        const std::uint8_t other = H0[PART[j]] != h0i && !DRIVEN[i] && !DRIVEN[j];
-        mix |= other;
-        if (j < n) {
-          Real* g = GS + 3 * std::size_t(j);
-          g[0] -= voli * fk * dx; g[1] -= voli * fk * dy; g[2] -= voli * fk * dz;
-          MIX[j] |= other;
-        }
+        mix = 1;
+        if (j < n) MIX[j] = 1;
       }
-      Real* g = GS + 3 * std::size_t(i);
-      g[0] += gx; g[1] += gy; g[2] += gz;
       MIX[i] |= mix;
     }
   });
@@ -1103,10 +1105,60 @@ void System::interface_solve() {
   for (std::size_t gk = 0; gk < I.gsrc.size(); ++gk)
     I.inset[P.n + gk] = I.inset[static_cast<std::size_t>(I.gsrc[gk])];
   const std::uint8_t* const SF0 = I.inset.data();
+  // 2. Gamma_i = sum_j V_j grad_i W_ij of the band particles (all their neighbours), and the
+  // band-band pairs with W_ij for the sweeps. Rows outside the band only add their share to band
+  // neighbours; the sums reaching a band particle come in the same order as over all pairs.
+  I.band_pairs.resize(I.slab_begin.size() - 1);
+  for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t b, std::uint32_t e, std::uint32_t slab) {
+    const PairArrays a = arr;
+    const Real *X = a.x, *M = a.m, *RHO = a.rho, *H = a.h;
+    const std::uint32_t *NB = a.nb, *NBB = a.nbb;
+    const std::uint32_t n = a.n;
+    const std::uint8_t* const SF = SF0;
+    Real* const GS = GS0;
+    auto& bp = I.band_pairs[slab];
+    bp.clear();
+    for (std::uint32_t i = b; i < e; ++i) {
+      const Real hi = H[i], voli = M[i] / RHO[i];
+      const bool in = SF[i];
+      Real gx = 0, gy = 0, gz = 0;
+      const std::size_t first = bp.j.size();
+      for (std::uint32_t k = NBB[i]; k < NBB[i + 1]; ++k) {
+        const std::uint32_t j = NB[k];
+        if (!in && (j >= n || !SF[j])) continue;
+        const Real dx = X[3 * i] - X[3 * j], dy = X[3 * i + 1] - X[3 * j + 1];
+        const Real dz = D == 3 ? X[3 * i + 2] - X[3 * j + 2] : 0;
+        const Real r2 = dx * dx + dy * dy + dz * dz;
+        const Real hij = pw_mean * (hi + H[j]) + pw_max * std::max(hi, H[j]);
+        if (r2 >= kappa2 * hij * hij) continue;
+        const Real r = std::sqrt(r2);
+        const Real fk = K::f_fast(r, 1 / hij);
+        if (in) {
+          const Real vj = M[j] / RHO[j];
+          gx += vj * fk * dx; gy += vj * fk * dy; gz += vj * fk * dz;
+        }
+        if (j < n && SF[j]) {
+          Real* g = GS + 3 * std::size_t(j);
+          g[0] -= voli * fk * dx; g[1] -= voli * fk * dy; g[2] -= voli * fk * dz;
+        }
+        if (in && SF[j]) {
+          bp.j.push_back(j);
+          bp.w.push_back(K::w(r, hij));
+        }
+      }
+      if (!in) continue;
+      Real* g = GS + 3 * std::size_t(i);
+      g[0] += gx; g[1] += gy; g[2] += gz;
+      if (bp.j.size() > first) {
+        bp.row.push_back(i);
+        bp.row_end.push_back(static_cast<std::uint32_t>(bp.j.size()));
+      }
+    }
+  });
   // Particles that left the band keep a = 0.
   for (std::int64_t i = 0; i < na; ++i)
     if (!MIX0[i]) for (int d = 0; d < 3; ++d) I.aa[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(d)] = 0;
-  // 2. Jacobi iterations over the band: a_i = (Gamma_i + sum_j V_j W_ij a_j) / sum_j V_j W_ij, both
+  // 3. Jacobi iterations over the band: a_i = (Gamma_i + sum_j V_j W_ij a_j) / sum_j V_j W_ij, both
   // sums over the pairs with both ends in the band (G_ij = grad_i W_ij for the others), so that
   // sum_j V_j G_ij = 0 in the band and nothing changes outside it.
   const int iters = warm ? opt_.interface_iterations : opt_.interface_iterations_cold;
@@ -1132,27 +1184,20 @@ void System::interface_solve() {
   mirror();
   for (int it = 0; it < iters && !I.band.empty(); ++it) {
     for (const std::uint32_t i : I.band) for (int d = 0; d < 4; ++d) I.aa_new[4 * std::size_t(i) + std::size_t(d)] = 0;
-    for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t b, std::uint32_t e) {
-      const PairArrays a = arr;
-      const Real *X = a.x, *M = a.m, *RHO = a.rho, *H = a.h;
-      const std::uint32_t *NB = a.nb, *NBB = a.nbb;
-      const std::uint32_t nr = a.n;
-      const std::uint8_t* const SF = SF0;
+    for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t, std::uint32_t, std::uint32_t slab) {
+      const Real *M = arr.m, *RHO = arr.rho;
+      const std::uint32_t nr = arr.n;
       const Real* const AA = AA0;
       Real* const T = T0;
-      for (std::uint32_t i = b; i < e; ++i) {
-        const Real hi = H[i], voli = M[i] / RHO[i];
+      const auto& bp = I.band_pairs[slab];
+      std::uint32_t k = 0;
+      for (std::size_t r = 0; r < bp.row.size(); ++r) {
+        const std::uint32_t i = bp.row[r];
+        const Real voli = M[i] / RHO[i];
         Real tx = 0, ty = 0, tz = 0, ts = 0;
-        if (!SF[i]) continue;  // pairs with both ends in the set only
-        for (std::uint32_t k = NBB[i]; k < NBB[i + 1]; ++k) {
-          const std::uint32_t j = NB[k];
-          if (!SF[j]) continue;
-          const Real dx = X[3 * i] - X[3 * j], dy = X[3 * i + 1] - X[3 * j + 1];
-          const Real dz = D == 3 ? X[3 * i + 2] - X[3 * j + 2] : 0;
-          const Real r2 = dx * dx + dy * dy + dz * dz;
-          const Real hij = pw_mean * (hi + H[j]) + pw_max * std::max(hi, H[j]);
-          if (r2 >= kappa2 * hij * hij) continue;
-          const Real wk = K::w(std::sqrt(r2), hij);
+        for (; k < bp.row_end[r]; ++k) {
+          const std::uint32_t j = bp.j[k];
+          const Real wk = bp.w[k];
           const Real vj = M[j] / RHO[j] * wk;
           tx += vj * AA[3 * j]; ty += vj * AA[3 * j + 1]; tz += vj * AA[3 * j + 2]; ts += vj;
           if (j < nr) {
@@ -1303,8 +1348,8 @@ void System::interact_k() {
         DE0[i] += acc[4 * i + 3];
       }
       if constexpr (Multi)
-        for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t b, std::uint32_t e) {
-          band_force_rows<D, K>(arr, AA0, SF0, T0, b, e, kappa2, pw_mean, pw_max);
+        for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t, std::uint32_t, std::uint32_t slab) {
+          band_force_rows<D>(arr, AA0, I.band_pairs[slab], T0);
         });
       return;
     }
@@ -1793,6 +1838,8 @@ std::size_t System::bytes() const {
   b += (I.rev.capacity() + I.rev_begin.capacity()) * 4;  // only after neighbour_list() calls
   b += (I.gam.capacity() + I.aa.capacity() + I.aa_new.capacity() + I.ren_c.capacity()) * sizeof(Real);
   b += I.band.capacity() * 4 + I.mixed.capacity() + I.inset.capacity();  // multi-resolution only
+  for (const auto& bp : I.band_pairs)
+    b += (bp.row.capacity() + bp.row_end.capacity() + bp.j.capacity()) * 4 + bp.w.capacity() * sizeof(Real);
   return b;
 }
 
