@@ -109,6 +109,10 @@ class Synthetic(unittest.TestCase):
         self.assertAlmostEqual(r["force_scale"], 2 * 0.333 / 0.012)
         self.assertAlmostEqual(r["peak_force_error"], 0.10, delta=0.002)
         self.assertAlmostEqual(r["analytic"]["sydow"]["peak_force"], 61.4, delta=0.05)
+        # against the similarity-coefficient model (64.37 N with gravity at 30 deg):
+        # 1.10 x 61.41 / 64.37 - 1
+        self.assertAlmostEqual(r["analytic"]["similarity"]["peak_force"], 64.37, delta=0.05)
+        self.assertAlmostEqual(r["peak_force_error_similarity"], 1.10 * 61.41 / 64.37 - 1, delta=0.003)
         self.assertTrue(r["penetration_at_end_of_run"])
         self.assertAlmostEqual(r["penetration_time"], 0.02)
         self.assertTrue(any("before" in w for w in r["warnings"]))

@@ -101,15 +101,16 @@ class TestHistory(unittest.TestCase):
         r3 = list(csv.reader(io.StringIO(text3)))
         r2 = list(csv.reader(io.StringIO(text2)))
         self.assertEqual(r3[0], ["time", "penetration_vk", "force_vk", "penetration_wagner",
-                                 "force_wagner", "penetration_sydow", "force_sydow"])
+                                 "force_wagner", "penetration_sydow", "force_sydow",
+                                 "penetration_similarity", "force_similarity"])
         self.assertEqual(len(r3), 202)  # header + t = 0 .. 0.02 in 200 steps
         self.assertEqual(r2[0], r3[0])
         for a, b in zip(r3[1:], r2[1:]):
             a, b = [float(v) for v in a], [float(v) for v in b]
             self.assertAlmostEqual(a[0], b[0], places=12)
-            for col in (1, 3, 5):          # penetrations identical (strip theory)
+            for col in (1, 3, 5, 7):       # penetrations identical (strip theory)
                 self.assertAlmostEqual(a[col], b[col], delta=1e-12 + 1e-7 * abs(a[col]))
-            for col in (2, 4, 6):          # 2-D force is per metre
+            for col in (2, 4, 6, 8):       # 2-D force is per metre
                 self.assertAlmostEqual(a[col] / 0.333, b[col], delta=1e-9 + 1e-6 * abs(b[col]))
         first = [float(v) for v in r3[1]]
         self.assertEqual(first[1], 0.0)
@@ -165,6 +166,18 @@ class TestSimilarity(unittest.TestCase):
         _, d = self.run_json(["--deadrise", "30", "--similarity"])
         self.assertAlmostEqual(d["wetting_models"]["wagner"], 23.255, places=2)
         self.assertAlmostEqual(d["wetting_models"]["sydow"], 12.566, places=2)
+
+    def test_similarity_model(self):
+        """The momentum model with pi k^2 = the similarity coefficient: its no-gravity peaks
+        reproduce the "equivalent-k" estimates of the validation notes (1.6, note 3: about 91,
+        53 and 33 N) and lie above Sydow; it is absent at an untabulated angle."""
+        for beta, quoted in ((20, "91"), (30, "53"), (40, "33")):
+            rows = summary(beta, False)
+            f = rows["similarity"]["force_max"]
+            self.assertLessEqual(abs(f - float(quoted)), tolerance(quoted), (beta, f))
+            self.assertGreater(f, rows["sydow"]["force_max"])
+            self.assertLess(f, rows["wagner"]["force_max"])
+        self.assertNotIn("similarity", summary(25, True))
 
     def test_untabulated_angle(self):
         proc, _ = self.run_json(["--deadrise", "25", "--similarity"])

@@ -6,6 +6,8 @@ half-width c of the wetted region and the keel penetration zeta:
     von Karman   k = cot(beta)                 (static intersection, thesis eqs 3.13-3.15, 3.24)
     Wagner       k = (pi / 2) cot(beta)        (free-surface pile-up, thesis eq 3.23)
     Sydow        k = pi / (2 beta) - 1         (thesis eqs 3.25-3.29, beta in radians)
+    similarity   k = sqrt(C / pi), C = F / (rho V^3 t) of the exact constant-speed similarity
+                 solution (Zhao & Faltinsen 1993, Table 2; tabulated angles only, see SIMILARITY)
 
 The added (virtual) mass of the water per unit length is that of half a flat plate of width 2c,
 
@@ -30,7 +32,11 @@ import math
 G_STANDARD = 9.81  # m/s^2, value used throughout the Pontoon validation notes
 
 MODELS = ("vk", "wagner", "sydow")
-MODEL_NAMES = {"vk": "von Karman", "wagner": "Wagner", "sydow": "Sydow"}
+# The same momentum model with the wetting factor of the exact constant-speed similarity solution
+# (pi k^2 = its F / (rho V^3 t)); defined at the tabulated deadrise angles only (see SIMILARITY).
+SIMILARITY_MODEL = "similarity"
+MODEL_NAMES = {"vk": "von Karman", "wagner": "Wagner", "sydow": "Sydow",
+               SIMILARITY_MODEL: "similarity (Zhao & Faltinsen)"}
 
 
 def wetting_factor(model, deadrise_deg):
@@ -44,6 +50,8 @@ def wetting_factor(model, deadrise_deg):
         return 0.5 * math.pi / math.tan(beta)
     if model == "sydow":
         return 0.5 * math.pi / beta - 1.0
+    if model == SIMILARITY_MODEL:
+        return similarity(deadrise_deg)["k_equivalent"]
     raise ValueError("unknown water-entry model %r" % (model,))
 
 
@@ -216,6 +224,16 @@ def similarity(deadrise_deg):
                     "source": SIMILARITY_SOURCE}
     raise ValueError("the similarity table has deadrise %s deg only"
                      % ", ".join("%g" % b for b in sorted(SIMILARITY)))
+
+
+def has_similarity(deadrise_deg):
+    """True when the similarity table covers the deadrise (20, 30 or 40 deg)."""
+    return any(abs(beta - deadrise_deg) < 1e-9 for beta in SIMILARITY)
+
+
+def models_for(deadrise_deg):
+    """The wetting models defined at a deadrise: MODELS, plus SIMILARITY_MODEL where tabulated."""
+    return MODELS + ((SIMILARITY_MODEL,) if has_similarity(deadrise_deg) else ())
 
 
 def constant_velocity_coefficients(deadrise_deg):

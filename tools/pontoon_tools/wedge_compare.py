@@ -263,7 +263,8 @@ def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_
     dt = ANALYTIC_DT
     t_end = math.ceil(t_end / dt) * dt
     curves, peaks = {}, {}
-    for model in we.MODELS:
+    models = we.models_for(p["deadrise"])
+    for model in models:
         at_, zs, vs, fa = wedge.integrate(model, t_end, dt)
         curves[model] = (at_, zs, fa)
         tp, fp, _ = we.find_peak(at_, fa)
@@ -292,10 +293,11 @@ def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_
         warnings.append("the run ends at %.4g s, before %.4g s: penetration taken at the end"
                         % (tb[-1], at))
     pen_sim = interp(tb, pen, t_pen)
-    for model in we.MODELS:
+    for model in models:
         at_, zs, _ = curves[model]
         peaks[model]["penetration"] = we.interpolate(at_, zs, t_pen)
     syd = peaks["sydow"]
+    sim = peaks.get(we.SIMILARITY_MODEL)
 
     # --- run log
     run_time = run_time_source = particles = termination = None
@@ -345,6 +347,9 @@ def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_
         "penetration": pen_sim,
         "penetration_error": rel_error(pen_sim, syd["penetration"]),
         "penetration_at_end_of_run": pen_end,
+        # against the momentum model with the similarity solution's coefficient (20/30/40 deg)
+        "peak_force_error_similarity": rel_error(fpf, sim["peak_force"]) if sim else None,
+        "penetration_error_similarity": rel_error(pen_sim, sim["penetration"]) if sim else None,
         "analytic": peaks,
         "end_time": min(ts[-1], tb[-1]),
         "force_samples": len(ts),
@@ -381,7 +386,8 @@ def _plain_peak(ts, ys):
 # --------------------------------------------------------------------------------------
 
 STYLE = {"vk": ("von Karman", "tab:green", "--"), "wagner": ("Wagner", "tab:red", "--"),
-         "sydow": ("Sydow", "tab:blue", "-")}
+         "sydow": ("Sydow", "tab:blue", "-"),
+         we.SIMILARITY_MODEL: ("similarity coefficient", "tab:purple", ":")}
 
 
 def write_plots(out_dir, r, ts, force, filt, tb, pen, curves):
@@ -400,7 +406,7 @@ def write_plots(out_dir, r, ts, force, filt, tb, pen, curves):
     ax.plot([t * 1e3 for t in ts], force, color="0.75", lw=0.6, label="Pontoon (raw)")
     ax.plot([t * 1e3 for t in ts], filt, color="k", lw=1.6, zorder=4,
             label="Pontoon (%.3g ms moving average)" % (r["filter"]["window_s"] * 1e3))
-    for model in we.MODELS:
+    for model in curves:
         name, color, ls = STYLE[model]
         at_, _, fa = curves[model]
         n = sum(1 for t in at_ if t * 1e3 <= t_max)
@@ -423,7 +429,7 @@ def write_plots(out_dir, r, ts, force, filt, tb, pen, curves):
     ax.plot([t * 1e3 for t in tb], [z * 1e3 for z in pen], color="k", lw=1.6, label="Pontoon",
             zorder=4)
     ax.plot([r["penetration_time"] * 1e3], [r["penetration"] * 1e3], "ko", ms=4, zorder=5)
-    for model in we.MODELS:
+    for model in curves:
         name, color, ls = STYLE[model]
         at_, zs, _ = curves[model]
         n = sum(1 for t in at_ if t * 1e3 <= t_max)
