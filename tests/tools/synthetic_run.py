@@ -40,22 +40,23 @@ def header(title):
             + "                         ls-dyna %-22s date %s\n" % ("pontoon 0.1.0", "12/13/2026"))
 
 
-def sydow_history(p, end_time, dt):
+def sydow_history(p, end_time, dt, model="sydow"):
     dim = int(p["dim"])
     mass, length = (p["mass"] / p["length"], 1.0) if dim == 2 else (p["mass"], p["length"])
     w = we.Wedge(p["deadrise"], mass, length, p["velocity"], p.get("density", 1000.0),
                  p.get("gravity", 0.0))
-    return w.integrate("sydow", end_time, dt)
+    return w.integrate(model, end_time, dt)
 
 
 def write_run(run_dir, p, end_time=0.05, dt=1.0e-5, noise=0.05, bias=0.0, seed=1,
-              split=(0.7, 0.3), run_time=12.5, title="synthetic wedge run"):
+              split=(0.7, 0.3), run_time=12.5, title="synthetic wedge run", model="sydow"):
     """Write rcforc, rbdout, glstat and d3hsp for deck parameters p into run_dir.
 
     The force is (1 + bias) times the Sydow force with gaussian noise of `noise` times the
-    Sydow peak, split over the interfaces in proportions `split`."""
+    Sydow peak, split over the interfaces in proportions `split`; the motion is Sydow's.
+    `model` picks another wetting model of water_entry for both."""
     os.makedirs(run_dir, exist_ok=True)
-    ts, zs, vs, fs = sydow_history(p, end_time, dt)
+    ts, zs, vs, fs = sydow_history(p, end_time, dt, model)
     rng = random.Random(seed)
     fpeak = max(fs)
     dim = int(p["dim"])

@@ -18,6 +18,7 @@ sys.path.insert(0, HERE)
 import synthetic_run  # noqa: E402
 from pontoon_tools import lsdyna_ascii as la  # noqa: E402
 from pontoon_tools import wedge  # noqa: E402
+from pontoon_tools import water_entry as we  # noqa: E402
 from pontoon_tools import wedge_compare as wc  # noqa: E402
 
 TOOL = os.path.join(ROOT, "tools", "compare_wedge")
@@ -85,6 +86,20 @@ class Synthetic(unittest.TestCase):
         self.assertEqual(r["warnings"], [])
         # the thesis wedge per metre: Sydow peak with gravity 61.4 N / 0.333 m
         self.assertAlmostEqual(r["analytic"]["sydow"]["peak_force"] * 0.333, 61.4, delta=0.05)
+
+    def test_speed_fit(self):
+        """The momentum model fitted to the wedge speed recovers the wetting factor of the
+        motion it was made from (rbdout keeps 5 digits), whatever the force noise."""
+        r = self.res2
+        self.assertAlmostEqual(r["speed_fit"]["k_over_sydow"], 1.0, delta=1e-3)
+        self.assertLess(abs(r["speed_fit"]["peak_force_error"]), 1e-3)
+        run = os.path.join(self.tmp.name, "run_sim")
+        synthetic_run.write_run(run, self.p2, end_time=0.03, noise=0.3, model="similarity")
+        r = wc.compare(run, deck=self.deck2, plots=False)
+        k_ratio = we.wetting_factor("similarity", 30) / we.wetting_factor("sydow", 30)
+        self.assertAlmostEqual(r["speed_fit"]["k_over_sydow"], k_ratio, delta=1e-3)
+        self.assertLess(abs(r["speed_fit"]["peak_force_error_similarity"]), 1e-3)
+        self.assertAlmostEqual(r["speed_fit"]["window_s"][1], 2 * r["analytic"]["sydow"]["peak_time"])
 
     def test_plots(self):
         self.assertEqual(len(self.res2["plots"]), 2)

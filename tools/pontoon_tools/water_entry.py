@@ -84,7 +84,10 @@ class Wedge:
 
     def added_mass_coefficient(self, model):
         """m_a = coefficient * zeta^2."""
-        k = wetting_factor(model, self.deadrise_deg)
+        return self.added_mass_coefficient_k(wetting_factor(model, self.deadrise_deg))
+
+    def added_mass_coefficient_k(self, k):
+        """m_a = coefficient * zeta^2 for a wetting factor k = c / zeta."""
         return 0.5 * math.pi * self.density * self.length * k * k
 
     def _rhs(self, model_coef, zeta, v):
@@ -102,11 +105,15 @@ class Wedge:
 
     def integrate(self, model, end_time, dt):
         """Classical RK4 from zeta = 0, V = V0.  Returns lists (t, zeta, V, F)."""
+        return self.integrate_k(wetting_factor(model, self.deadrise_deg), end_time, dt)
+
+    def integrate_k(self, k, end_time, dt):
+        """integrate() for a given wetting factor k = c / zeta."""
         if not end_time > 0.0:
             raise ValueError("end time must be positive")
         if not dt > 0.0:
             raise ValueError("time step must be positive")
-        coef = self.added_mass_coefficient(model)
+        coef = self.added_mass_coefficient_k(k)
         nsteps = int(round(end_time / dt))
         if nsteps < 1:
             raise ValueError("end time is shorter than one time step")

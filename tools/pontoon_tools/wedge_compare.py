@@ -199,6 +199,39 @@ def analytic_wedge(p, gravity):
     return we.Wedge(p["deadrise"], mass, length, p["velocity"], p.get("density") or 1000.0, g)
 
 
+def fit_wetting_factor(wedge, ts, speeds, t_to, dt=ANALYTIC_DT):
+    """Wetting factor k of the momentum model (water_entry) whose speed history V(t) fits the
+    run's wedge speed in least squares over 0 < t <= t_to (golden-section search).
+
+    The speed is the time integral of the force, so this uses the whole record instead of the
+    maximum of a noisy one.  Returns (k, rms speed residual)."""
+    samples = [(t, v) for t, v in zip(ts, speeds) if 0.0 < t <= t_to]
+    if len(samples) < 5:
+        return None, None
+    t_int = math.ceil(1.001 * t_to / dt) * dt
+
+    def cost(k):
+        at_, _, vs, _ = wedge.integrate_k(k, t_int, dt)
+        return sum((we.interpolate(at_, vs, t) - v) ** 2 for t, v in samples)
+
+    k_syd = we.wetting_factor("sydow", wedge.deadrise_deg)
+    lo, hi = 0.3 * k_syd, 3.0 * k_syd
+    ratio = 0.5 * (math.sqrt(5.0) - 1.0)
+    a, b = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+    fa, fb = cost(a), cost(b)
+    while hi - lo > 1e-5 * k_syd:
+        if fa < fb:
+            hi, b, fb = b, a, fa
+            a = hi - ratio * (hi - lo)
+            fa = cost(a)
+        else:
+            lo, a, fa = a, b, fb
+            b = lo + ratio * (hi - lo)
+            fb = cost(b)
+    k = 0.5 * (lo + hi)
+    return k, math.sqrt(cost(k) / len(samples))
+
+
 def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_AT,
             plot_dir=None, plots=True):
     """Compare a run with the analytic curves.  Returns the result dict (see docs/tools.md);
@@ -299,6 +332,24 @@ def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_
     syd = peaks["sydow"]
     sim = peaks.get(we.SIMILARITY_MODEL)
 
+    # --- the momentum model fitted to the wedge speed (noise-free estimate of the peak)
+    fit = None
+    speeds = [-v[axis] for v in body["velocity"]] if body.get("velocity") else []
+    t_fit = min(tb[-1], 2.0 * syd["peak_time"])
+    if len(speeds) == len(tb) and tb[-1] >= syd["peak_time"]:
+        k_fit, rms = fit_wetting_factor(wedge, tb, speeds, t_fit)
+        if k_fit is not None:
+            at_, _, _, fa = wedge.integrate_k(k_fit, t_end, dt)
+            tp, fp, _ = we.find_peak(at_, fa)
+            fit = {"window_s": [0.0, t_fit], "k": k_fit,
+                   "k_over_sydow": k_fit / we.wetting_factor("sydow", p["deadrise"]),
+                   "rms_speed_residual": rms, "peak_force": fp, "peak_time": tp,
+                   "peak_force_error": rel_error(fp, syd["peak_force"]),
+                   "peak_force_error_similarity": rel_error(fp, sim["peak_force"]) if sim else None}
+    else:
+        warnings.append("no speed fit: the run ends before the Sydow peak or rbdout has no "
+                        "velocities")
+
     # --- run log
     run_time = run_time_source = particles = termination = None
     d3 = os.path.join(run_dir, "d3hsp")
@@ -351,6 +402,7 @@ def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_
         "peak_force_error_similarity": rel_error(fpf, sim["peak_force"]) if sim else None,
         "penetration_error_similarity": rel_error(pen_sim, sim["penetration"]) if sim else None,
         "analytic": peaks,
+        "speed_fit": fit,
         "end_time": min(ts[-1], tb[-1]),
         "force_samples": len(ts),
         "run_time_s": run_time,

@@ -140,7 +140,7 @@ def run_variant(v, out_dir, pontoon, tool_dir, timeout=None, window=wc.DEFAULT_W
            "peak_force_error": None, "peak_force_raw_error": None, "peak_time": None,
            "peak_time_error": None, "penetration": None, "penetration_time": None,
            "penetration_error": None, "penetration_at_end_of_run": None,
-           "peak_between_bounds": None, "compare": None}
+           "peak_between_bounds": None, "fit_peak_force_error": None, "compare": None}
     err = generate_deck(tool_dir, v, deck)
     if err:
         rec["error"] = err
@@ -195,6 +195,7 @@ def run_variant(v, out_dir, pontoon, tool_dir, timeout=None, window=wc.DEFAULT_W
                 "peak_time_error", "penetration", "penetration_time", "penetration_error",
                 "penetration_at_end_of_run", "peak_between_bounds"):
         rec[key] = c[key]
+    rec["fit_peak_force_error"] = c["speed_fit"]["peak_force_error"] if c.get("speed_fit") else None
     rec["solver_run_time_s"] = c["run_time_s"]
     if c["particles"] is not None:
         rec["particles"] = c["particles"]
@@ -253,12 +254,14 @@ def write_markdown(path, meta, records):
     lines.append("Peak force from a %.3g ms centred moving average of the whole-wedge contact "
                  "force (raw peak error in its own column); errors are relative to Sydow with "
                  "gravity. Wall time is measured around `pontoon run`. Rows marked * are on the "
-                 "Pareto front (no other run is both faster and closer to Sydow)."
+                 "Pareto front (no other run is both faster and closer to Sydow). The speed-fit "
+                 "error is that of the peak of the momentum model fitted to the wedge speed "
+                 "(`compare_wedge`, `speed_fit`): the same run without the contact noise."
                  % (meta["window_s"] * 1e3))
     lines.append("")
     lines.append("| variant | group | particles | wall time [s] | peak force | peak error | "
-                 "raw peak error | t peak [ms] | penetration error | status |")
-    lines.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---|")
+                 "raw peak error | speed-fit peak error | t peak [ms] | penetration error | status |")
+    lines.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
     for r in records:
         name = r["name"] + (" *" if r["name"] in front else "")
         pen = _pct(r["penetration_error"])
@@ -266,10 +269,11 @@ def write_markdown(path, meta, records):
             pen += " (at %.0f ms)" % (r["penetration_time"] * 1e3)
         status = r["status"] if r["status"] != "failed" else "failed (below)"
         units_r = (" " + r["compare"]["force_units"]) if r["compare"] else ""
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             name, r["group"], "" if r["particles"] is None else "{:,}".format(r["particles"]),
             _num(r["wall_s"], "%.1f"), _num(r["peak_force"], "%.4g") + units_r,
             _pct(r["peak_force_error"]), _pct(r["peak_force_raw_error"]),
+            _pct(r.get("fit_peak_force_error")),
             _num(None if r["peak_time"] is None else r["peak_time"] * 1e3, "%.2f"), pen,
             status))
     lines.append("")
@@ -315,6 +319,12 @@ def write_pareto(path, records):
         ax.scatter([max(r["wall_s"], 1e-3) for r in rs],
                    [100.0 * abs(r["peak_force_error"]) for r in rs],
                    color=colors[g], label=g, zorder=3)
+    fitted = [r for r in ok if r.get("fit_peak_force_error") is not None]
+    if fitted:
+        ax.scatter([max(r["wall_s"], 1e-3) for r in fitted],
+                   [100.0 * abs(r["fit_peak_force_error"]) for r in fitted],
+                   facecolors="none", edgecolors=[colors[r["group"]] for r in fitted],
+                   label="speed-fit peak (same runs)", zorder=3)
     for r in ok:
         ax.annotate(r["name"], (max(r["wall_s"], 1e-3), 100.0 * abs(r["peak_force_error"])),
                     textcoords="offset points", xytext=(4, 3), fontsize=7)
