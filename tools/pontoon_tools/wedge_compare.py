@@ -27,6 +27,7 @@ from . import wedge as wedge_deck
 DEFAULT_WINDOW = 2.0e-3
 DEFAULT_AT = 0.040          # s, time of the penetration check
 ANALYTIC_DT = 1.0e-5        # s
+FIT_CURVE = "speed_fit"     # key of the fitted model's curve in the plots
 
 
 class CompareError(RuntimeError):
@@ -339,7 +340,8 @@ def compare(run_dir, deck=None, gravity=None, window=DEFAULT_WINDOW, at=DEFAULT_
     if len(speeds) == len(tb) and tb[-1] >= syd["peak_time"]:
         k_fit, rms = fit_wetting_factor(wedge, tb, speeds, t_fit)
         if k_fit is not None:
-            at_, _, _, fa = wedge.integrate_k(k_fit, t_end, dt)
+            at_, zs, _, fa = wedge.integrate_k(k_fit, t_end, dt)
+            curves[FIT_CURVE] = (at_, zs, fa)
             tp, fp, _ = we.find_peak(at_, fa)
             fit = {"window_s": [0.0, t_fit], "k": k_fit,
                    "k_over_sydow": k_fit / we.wetting_factor("sydow", p["deadrise"]),
@@ -439,7 +441,14 @@ def _plain_peak(ts, ys):
 
 STYLE = {"vk": ("von Karman", "tab:green", "--"), "wagner": ("Wagner", "tab:red", "--"),
          "sydow": ("Sydow", "tab:blue", "-"),
-         we.SIMILARITY_MODEL: ("similarity coefficient", "tab:purple", ":")}
+         we.SIMILARITY_MODEL: ("similarity coefficient", "tab:purple", ":"),
+         FIT_CURVE: ("momentum model fitted to the speed", "0.35", "-.")}
+
+
+def _curve_label(model, name, grav, r):
+    if model == FIT_CURVE:
+        return "%s (k = %.3f x Sydow's)" % (name, r["speed_fit"]["k_over_sydow"])
+    return "%s (analytic, %s)" % (name, grav)
 
 
 def write_plots(out_dir, r, ts, force, filt, tb, pen, curves):
@@ -463,7 +472,7 @@ def write_plots(out_dir, r, ts, force, filt, tb, pen, curves):
         at_, _, fa = curves[model]
         n = sum(1 for t in at_ if t * 1e3 <= t_max)
         ax.plot([t * 1e3 for t in at_[:n]], fa[:n], color=color, ls=ls, lw=1.3,
-                label="%s (analytic, %s)" % (name, grav))
+                label=_curve_label(model, name, grav, r))
     ax.plot([r["peak_time"] * 1e3], [r["peak_force"]], "ko", ms=4, zorder=5)
     ax.set_xlabel("time [ms]")
     ax.set_ylabel("vertical force on the wedge [%s]" % r["force_units"])
@@ -486,7 +495,7 @@ def write_plots(out_dir, r, ts, force, filt, tb, pen, curves):
         at_, zs, _ = curves[model]
         n = sum(1 for t in at_ if t * 1e3 <= t_max)
         ax.plot([t * 1e3 for t in at_[:n]], [z * 1e3 for z in zs[:n]], color=color, ls=ls,
-                lw=1.3, label="%s (analytic, %s)" % (name, grav))
+                lw=1.3, label=_curve_label(model, name, grav, r))
     ax.set_xlabel("time [ms]")
     ax.set_ylabel("penetration of the keel [mm]")
     ax.set_title("Penetration: %s" % what)
