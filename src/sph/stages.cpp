@@ -53,6 +53,7 @@ class ForceStage final : public state::Stage {
     for (std::size_t p = 0; p < pi.size(); ++p) { ie += pi[p]; ke += pk[p]; }
     e.internal += ie;
     e.kinetic += ke;
+    e.external_work += sys_->body_force_work();
     e.momentum += mom;
     e.mass += mass;
     if (e.part_internal)

@@ -129,6 +129,7 @@ struct System::Impl {
     void clear() { row.clear(); row_end.clear(); j.clear(); w.clear(); }
   };
   std::vector<BandPairs> band_pairs;  ///< one per slab
+  std::vector<Real> work_blocks;      ///< update: body-force work per block of 4096 particles
   /// SIMD pair loops: (x, y, z, h) and (vx, vy, vz, m) of every storage entry, 4 doubles each,
   /// packed by the forces pass (v again before the density pass).
   std::vector<Real> xh, vm, acc;
@@ -1580,20 +1581,34 @@ void System::update_d(Real dt_v, Real dt_x, const Vec3& g, Real time) {
   if (time > control_death_) return;  // *CONTROL_SPH DT: SPH stops
   const Real maxv = maxv_;
   const std::uint8_t* driven = P.driven.data();  // driven particles: moved by their own stage
-  // 1. v^{n+1/2} = v^{n-1/2} + (f/m + g) dt (MAXV < 0 clips the speed).
+  // 1. v^{n+1/2} = v^{n-1/2} + (f/m + g) dt (MAXV < 0 clips the speed), and the work of g over
+  // the step, m g . (v^{n-1/2} + v^{n+1/2}) / 2 dt, summed in fixed blocks (the same sum for any
+  // thread count).
+  constexpr std::int64_t kBlock = 4096;
+  const std::int64_t nblk = (na + kBlock - 1) / kBlock;
+  I.work_blocks.assign(static_cast<std::size_t>(nblk), 0);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < na; ++i) {
-    const auto ii = static_cast<std::size_t>(i);
-    if (driven[ii]) continue;
-    Vec3 v = P.v[ii];
-    const Real im = 1 / P.mass[ii];
-    for (int d = 0; d < D; ++d) v[d] += (P.f[ii][d] * im + g[d]) * dt_v;
-    if (maxv < 0) {
-      const Real sp2 = v.squaredNorm();
-      if (sp2 > maxv * maxv) v *= -maxv / std::sqrt(sp2);
+  for (std::int64_t b = 0; b < nblk; ++b) {
+    Real w = 0;
+    for (std::int64_t i = b * kBlock; i < std::min(na, (b + 1) * kBlock); ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      if (driven[ii]) continue;
+      const Vec3 v0 = P.v[ii];
+      Vec3 v = v0;
+      const Real im = 1 / P.mass[ii];
+      for (int d = 0; d < D; ++d) v[d] += (P.f[ii][d] * im + g[d]) * dt_v;
+      if (maxv < 0) {
+        const Real sp2 = v.squaredNorm();
+        if (sp2 > maxv * maxv) v *= -maxv / std::sqrt(sp2);
+      }
+      P.v[ii] = v;
+      Real gv = 0;
+      for (int d = 0; d < D; ++d) gv += g[d] * (v0[d] + v[d]);
+      w += P.mass[ii] * gv;
     }
-    P.v[ii] = v;
+    I.work_blocks[static_cast<std::size_t>(b)] = w;
   }
+  for (const Real w : I.work_blocks) body_work_ += 0.5 * dt_v * w;
   // 2. Ghost velocities follow, then density and energy rates from v^{n+1/2} at x^n.
   const auto ng = static_cast<std::int64_t>(I.gsrc.size());
   const std::size_t n = P.n;

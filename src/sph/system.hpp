@@ -109,6 +109,9 @@ class System {
 
   Real kinetic_energy() const;
   Real internal_energy() const;
+  /// Work of the body force (gravity) on the particles since the start, summed per step as
+  /// m g . (v^{n-1/2} + v^{n+1/2}) / 2 dt: what the half-step kinetic energy gains from it.
+  Real body_force_work() const { return body_work_; }
   void part_energies(std::vector<Real>& internal, std::vector<Real>& kinetic) const;
   void frame(state::Frame& fr) const;
   void history(state::HistorySample& h) const;
@@ -178,6 +181,7 @@ class System {
   Real h_growth_ = 0;            ///< bound on the growth of any h since the last build
   Real next_start_ = kInfinity;  ///< earliest START of a dormant part still to come
   Vec3 g_ = Vec3::Zero();        ///< body acceleration of the last update
+  Real body_work_ = 0;           ///< body_force_work()
   bool hydro_ghosts_ = false;    ///< IHYDRO: hydrostatic pressure offset on ghosts
   Real hydro_level_ = std::numeric_limits<Real>::quiet_NaN();  ///< IHYDRO free-surface level
   Stats stats_;

@@ -5,7 +5,8 @@ usage: check_wedge.py PONTOON DECK RUN_DIR
 
 Runs `PONTOON run DECK -o RUN_DIR`, then tools/compare_wedge on the run, and checks:
   * the run terminates normally;
-  * the glstat energy ratio stays within 1 +- 0.02 over the run (energy accounted for);
+  * the glstat energy ratio stays within 1 +- ENERGY_BOUND over the run (energy accounted for,
+    the work of gravity on the particles included);
   * the peak of the 2 ms moving average of the force lies above the von Karman peak and
     within PEAK_BOUND of Sydow;
   * the penetration at the end of the run is within PENETRATION_BOUND of Sydow;
@@ -31,7 +32,7 @@ from pontoon_tools import wedge_compare as wc  # noqa: E402
 PEAK_BOUND = 0.40         # measured +28 to +36 % (2 ms window, scalar / AVX-512 loops), default viscosity
 WINDOW = "2e-3"           # moving-average window, s: wide enough for the particle-impact noise
 PENETRATION_BOUND = 0.10  # measured -7.6 % at 15 ms
-ENERGY_BOUND = 0.02
+ENERGY_BOUND = 0.005      # measured 0.9998-1.0000; 0.993 before gravity's work on the particles was booked
 
 
 def pp_interp(ts, ys, t):
@@ -77,7 +78,7 @@ def main():
     von_karman = res["analytic"]["vk"]["peak_force"]
     ok = True
     if worst_ratio > ENERGY_BOUND:
-        print("check_wedge: FAIL: energy ratio leaves 1 +- %.2f (worst %.4f)" % (ENERGY_BOUND, worst_ratio))
+        print("check_wedge: FAIL: energy ratio leaves 1 +- %.3f (worst %.4f)" % (ENERGY_BOUND, worst_ratio))
         ok = False
     if von_karman is not None and peak < von_karman:
         print("check_wedge: FAIL: peak %.1f below the von Karman peak %.1f" % (peak, von_karman))

@@ -171,3 +171,35 @@ TEST(SphEnergy, WaterHammerCollision2D) {
   EXPECT_LT(err_half, 0.5 * err);     // first order or better in the step: measured 0.77 %
   EXPECT_LT(err_half, 0.01);
 }
+
+// glstat's external work includes the work of gravity on the particles (Simulation books what
+// System::body_force_work() returns). A collapsing column (c = 10 sqrt(gH), weak viscosity):
+// the booked work equals the potential energy given up, and kinetic + internal energy grow by
+// it. Without it, a wedge run lost the potential energy of the water it lifted from the balance
+// (30 deg M2: ratio 0.93 at 40 ms; docs/validation.md).
+TEST(SphEnergy, GravityWorkBookedForParticles) {
+  const Real dx = 0.004, g = 9.81;
+  const int nx = 10, ny = 20;
+  sph::testing::FluidSpec f;
+  f.c0 = 10 * std::sqrt(g * ny * dx);
+  auto m = sph::test::dam_break(2, dx, nx, ny, 1, 4 * nx * dx, f, true);
+  const Vec3 gv(0, -g, 0);
+  sph::testing::Driver drv(m);
+  drv.initialize(gv);
+  const auto& P = drv.particles();
+  const Energies e0 = energies(P, gv);
+  EXPECT_EQ(drv.system().body_force_work(), 0.0);
+  while (drv.time() < 0.1) drv.step();
+  const Energies e1 = energies(P, gv);
+  const Real w = drv.system().body_force_work();
+  const Real released = e0.potential - e1.potential;  // potential energy given up by the column
+  const Real gained = (e1.kinetic + e1.internal) - (e0.kinetic + e0.internal);
+  std::printf("[gravity work] t = %.3f s: booked %.6e, potential released %.6e (%+.2e), kinetic + internal gained "
+              "%.6e (%+.2e)\n", drv.time(), w, released, w / released - 1, gained, gained / w - 1);
+  Real mass = 0;
+  for (std::size_t k = 0; k < P.n; ++k) mass += P.mass[k];
+  EXPECT_GT(released, 0.02 * mass * g * ny * dx);  // the column has collapsed well under way
+  EXPECT_NEAR(w / released, 1.0, 0.01);
+  EXPECT_NEAR(gained / w, 1.0, 0.02);
+}
+
