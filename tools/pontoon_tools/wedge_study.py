@@ -73,8 +73,11 @@ def variants(quick=False, end_time=None):
            base + ["--sound-speed", "150"]),
         _v("2d_dx0.75_q001", "viscosity", "as 2d_dx0.75, Q1/Q2 0.3/0.01",
            base + ["--bulk-viscosity", "0.3,0.01"]),
-        _v("3d_dx1.25", "dimension", "3-D 10 mm slice, dense 1.25 mm / coarse 2.5 mm "
-           "(the committed 3-D deck)", c3),
+        _v("2d_dx0.75_q0003", "viscosity", "as 2d_dx0.75, Q1/Q2 0.1/0.003",
+           base + ["--bulk-viscosity", "0.1,0.003"]),
+        _v("2d_dx0.75_c150_q001", "sound speed", "as 2d_dx0.75, sound speed 150 m/s, "
+           "Q1/Q2 0.3/0.01", base + ["--sound-speed", "150", "--bulk-viscosity", "0.3,0.01"]),
+        _v("3d_dx1.25", "dimension", "3-D 10 mm slice, dense 1.25 mm / coarse 2.5 mm", c3),
         _v("3d_dx1.25_c300", "sound speed", "as 3d_dx1.25, sound speed 300 m/s",
            c3 + ["--sound-speed", "300"]),
         _v("3d_dx0.75", "dimension", "3-D 10 mm slice, dense 0.75 mm / coarse 2 mm (thesis)",
