@@ -29,3 +29,23 @@ if(TARGET pontoon)
                    ${CMAKE_CURRENT_BINARY_DIR}/wedge_short_2d)
   set_tests_properties(wedge_short_2d PROPERTIES LABELS verification TIMEOUT 900)
 endif()
+
+# Every committed wedge deck runs (decks/wedge): 20 cycles of each 2-D deck from the deck as
+# committed, normal termination and a finite, balanced glstat; the 3-D decks (up to 1.24 million
+# particles, minutes) in the slow suite with 5 cycles each.
+if(TARGET pontoon)
+  file(GLOB wedge_decks_2d ${PROJECT_SOURCE_DIR}/decks/wedge/*_2d.k)
+  file(GLOB wedge_decks_3d ${PROJECT_SOURCE_DIR}/decks/wedge/*_3d.k)
+  add_test(NAME wedge_decks_2d_run
+           COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+                   /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_decks.py $<TARGET_FILE:pontoon>
+                   ${CMAKE_CURRENT_BINARY_DIR}/wedge_decks_2d 20 ${wedge_decks_2d})
+  set_tests_properties(wedge_decks_2d_run PROPERTIES LABELS verification TIMEOUT 900)
+  if(PONTOON_SLOW_TESTS)
+    add_test(NAME slow.wedge_decks_3d_run
+             COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=2
+                     /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_decks.py $<TARGET_FILE:pontoon>
+                     ${CMAKE_CURRENT_BINARY_DIR}/wedge_decks_3d 5 ${wedge_decks_3d})
+    set_tests_properties(slow.wedge_decks_3d_run PROPERTIES LABELS slow TIMEOUT 3600)
+  endif()
+endif()
