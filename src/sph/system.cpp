@@ -130,6 +130,13 @@ struct System::Impl {
   };
   std::vector<BandPairs> band_pairs;  ///< one per slab
   std::vector<Real> work_blocks;      ///< update: body-force work per block of 4096 particles
+  std::vector<Real> shepard;          ///< interface_solve: sum_j V_j W_ij (self included) of the band
+  std::vector<Real> band_sum;         ///< interface_solve: sum of V_j W_ij over each particle's band pairs
+  /// interface_solve: union-find parents (per active particle), the connected part of each band
+  /// entry, a scratch map from root to part, per-part sums (3 + volume) and the number of parts.
+  std::vector<std::uint32_t> comp, comp_of, comp_root;
+  std::vector<Real> comp_sum;
+  std::uint32_t ncomp = 0;
   /// SIMD pair loops: (x, y, z, h) and (vx, vy, vz, m) of every storage entry, 4 doubles each,
   /// packed by the forces pass (v again before the density pass).
   std::vector<Real> xh, vm, acc;
@@ -1110,6 +1117,8 @@ void System::interface_solve() {
   // band-band pairs with W_ij for the sweeps. Rows outside the band only add their share to band
   // neighbours; the sums reaching a band particle come in the same order as over all pairs.
   I.band_pairs.resize(I.slab_begin.size() - 1);
+  I.shepard.assign(static_cast<std::size_t>(na), 0);
+  Real* const SH0 = I.shepard.data();
   for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t b, std::uint32_t e, std::uint32_t slab) {
     const PairArrays a = arr;
     const Real *X = a.x, *M = a.m, *RHO = a.rho, *H = a.h;
@@ -1117,12 +1126,13 @@ void System::interface_solve() {
     const std::uint32_t n = a.n;
     const std::uint8_t* const SF = SF0;
     Real* const GS = GS0;
+    Real* const SH = SH0;
     auto& bp = I.band_pairs[slab];
     bp.clear();
     for (std::uint32_t i = b; i < e; ++i) {
       const Real hi = H[i], voli = M[i] / RHO[i];
       const bool in = SF[i];
-      Real gx = 0, gy = 0, gz = 0;
+      Real gx = 0, gy = 0, gz = 0, sh = in ? voli * K::w(0, hi) : 0;
       const std::size_t first = bp.j.size();
       for (std::uint32_t k = NBB[i]; k < NBB[i + 1]; ++k) {
         const std::uint32_t j = NB[k];
@@ -1134,28 +1144,121 @@ void System::interface_solve() {
         if (r2 >= kappa2 * hij * hij) continue;
         const Real r = std::sqrt(r2);
         const Real fk = K::f_fast(r, 1 / hij);
+        const Real wk = K::w(r, hij);
         if (in) {
           const Real vj = M[j] / RHO[j];
           gx += vj * fk * dx; gy += vj * fk * dy; gz += vj * fk * dz;
+          sh += vj * wk;
         }
         if (j < n && SF[j]) {
           Real* g = GS + 3 * std::size_t(j);
           g[0] -= voli * fk * dx; g[1] -= voli * fk * dy; g[2] -= voli * fk * dz;
+          SH[j] += voli * wk;
         }
         if (in && SF[j]) {
           bp.j.push_back(j);
-          bp.w.push_back(K::w(r, hij));
+          bp.w.push_back(wk);
         }
       }
       if (!in) continue;
       Real* g = GS + 3 * std::size_t(i);
       g[0] += gx; g[1] += gy; g[2] += gz;
+      SH[i] += sh;
       if (bp.j.size() > first) {
         bp.row.push_back(i);
         bp.row_end.push_back(static_cast<std::uint32_t>(bp.j.size()));
       }
     }
   });
+  // Particles leave the set where the solve has no well-posed solution; their pairs are dropped
+  // from the lists, so they and their partners keep the plain gradient there:
+  //  * a truncated support (free surface, splash, corner: sum_j V_j W_ij, self included, below
+  //    interface_min_shepard), where the truncation is the surface condition;
+  //  * a weak tie to the rest of the band (S_i = sum of V_j W_ij over its band pairs below
+  //    interface_min_band_sum), where a_i = (...) / S_i has no bound; repeated, since a
+  //    particle that leaves weakens its partners.
+  auto drop_from_set = [&] {
+    I.band.clear();
+    for (std::int64_t i = 0; i < na; ++i) if (MIX0[i]) I.band.push_back(static_cast<std::uint32_t>(i));
+    for (std::int64_t i = 0; i < na; ++i) I.inset[static_cast<std::size_t>(i)] = MIX0[i] != 0;
+    for (std::size_t gk = 0; gk < I.gsrc.size(); ++gk)
+      I.inset[P.n + gk] = I.inset[static_cast<std::size_t>(I.gsrc[gk])];
+    for (auto& bp : I.band_pairs) {
+      std::size_t out = 0, kk = 0, rows = 0;
+      for (std::size_t r = 0; r < bp.row.size(); ++r) {
+        const std::uint32_t i = bp.row[r];
+        const std::size_t first = out;
+        for (; kk < bp.row_end[r]; ++kk)
+          if (SF0[i] && SF0[bp.j[kk]]) { bp.j[out] = bp.j[kk]; bp.w[out] = bp.w[kk]; ++out; }
+        if (out > first) { bp.row[rows] = i; bp.row_end[rows] = static_cast<std::uint32_t>(out); ++rows; }
+      }
+      bp.row.resize(rows); bp.row_end.resize(rows); bp.j.resize(out); bp.w.resize(out);
+    }
+  };
+  {
+    bool dropped = false;
+    for (std::int64_t i = 0; i < na; ++i)
+      if (MIX0[i] && I.shepard[static_cast<std::size_t>(i)] < opt_.interface_min_shepard) { MIX0[i] = 0; dropped = true; }
+    if (dropped) drop_from_set();
+    for (int pass = 0; pass < 16 && !I.band.empty(); ++pass) {
+      I.band_sum.assign(static_cast<std::size_t>(na), 0);
+      Real* const BS = I.band_sum.data();
+      const std::size_t nr = P.n;
+      for (const auto& bp : I.band_pairs) {
+        std::uint32_t kk = 0;
+        for (std::size_t r = 0; r < bp.row.size(); ++r) {
+          const std::uint32_t i = bp.row[r];
+          const Real vi = P.mass[i] / P.rho[i];
+          for (; kk < bp.row_end[r]; ++kk) {
+            const std::uint32_t j = bp.j[kk];
+            BS[i] += P.mass[j] / P.rho[j] * bp.w[kk];
+            if (j < nr) BS[j] += vi * bp.w[kk];
+          }
+        }
+      }
+      dropped = false;
+      for (const std::uint32_t i : I.band)
+        if (BS[i] < opt_.interface_min_band_sum) { MIX0[i] = 0; dropped = true; }
+      if (!dropped) break;
+      drop_from_set();
+    }
+  }
+  // Connected parts of the band (particles joined by band pairs; a ghost stands for its
+  // source): the iteration's null space is one constant per part, so each part's mean is removed
+  // on its own (a part left to drift, e.g. where two free blocks meet, grows step after step).
+  {
+    I.comp.assign(static_cast<std::size_t>(na), 0);
+    std::uint32_t* const C = I.comp.data();
+    for (const std::uint32_t i : I.band) C[i] = i;
+    auto find = [C](std::uint32_t x) {
+      while (C[x] != x) { C[x] = C[C[x]]; x = C[x]; }
+      return x;
+    };
+    const std::size_t nr = P.n;
+    for (const auto& bp : I.band_pairs) {
+      std::uint32_t kk = 0;
+      for (std::size_t r = 0; r < bp.row.size(); ++r)
+        for (; kk < bp.row_end[r]; ++kk) {
+          std::uint32_t j = bp.j[kk];
+          if (j >= nr) j = static_cast<std::uint32_t>(I.gsrc[j - nr]);
+          const std::uint32_t a = find(bp.row[r]), b = find(j);
+          if (a != b) C[std::max(a, b)] = std::min(a, b);
+        }
+    }
+    // component index per band particle, numbered in band order
+    I.comp_of.assign(I.band.size(), 0);
+    std::uint32_t ncomp = 0;
+    for (std::size_t k = 0; k < I.band.size(); ++k) {
+      const std::uint32_t i = I.band[k], root = find(i);
+      if (root == i) I.comp_of[k] = ncomp++;
+    }
+    std::vector<std::uint32_t>& root_id = I.comp_root;
+    root_id.assign(static_cast<std::size_t>(na), 0);
+    for (std::size_t k = 0; k < I.band.size(); ++k)
+      if (find(I.band[k]) == I.band[k]) root_id[I.band[k]] = I.comp_of[k];
+    for (std::size_t k = 0; k < I.band.size(); ++k) I.comp_of[k] = root_id[find(I.band[k])];
+    I.ncomp = ncomp;
+  }
   // Particles that left the band keep a = 0.
   for (std::int64_t i = 0; i < na; ++i)
     if (!MIX0[i]) for (int d = 0; d < 3; ++d) I.aa[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(d)] = 0;
@@ -1218,18 +1321,30 @@ void System::interface_solve() {
       const Real* g = GS0 + 3 * i;
       const Real* t = T0 + 4 * i;
       for (int d = 0; d < D; ++d) AA0[3 * i + static_cast<std::size_t>(d)] = t[3] > 0 ? (g[d] + t[d]) / t[3] : 0;
+      // guard: |a_i| h_i at most interface_max_ah (G_ij stays of the order of grad W)
+      Real a2 = 0;
+      for (int d = 0; d < D; ++d) a2 += AA0[3 * i + static_cast<std::size_t>(d)] * AA0[3 * i + static_cast<std::size_t>(d)];
+      const Real amax = opt_.interface_max_ah / P.h[i];
+      if (a2 > amax * amax) {
+        const Real f = amax / std::sqrt(a2);
+        for (int d = 0; d < D; ++d) AA0[3 * i + static_cast<std::size_t>(d)] *= f;
+      }
     }
-    // Only differences of a within the set act; its volume-weighted mean is removed (the
-    // constant is the null space of the iteration).
-    Real mean[3] = {0, 0, 0}, vol = 0;
+    // Only differences of a within a connected part act; each part's volume-weighted mean is
+    // removed (the constants are the null space of the iteration).
+    I.comp_sum.assign(4 * static_cast<std::size_t>(I.ncomp), 0);
+    Real* const CS = I.comp_sum.data();
     for (std::int64_t k = 0; k < nb; ++k) {
       const std::size_t i = band[k];
+      Real* c = CS + 4 * std::size_t(I.comp_of[static_cast<std::size_t>(k)]);
       const Real vi = P.mass[i] / P.rho[i];
-      vol += vi;
-      for (int d = 0; d < D; ++d) mean[d] += vi * AA0[3 * i + static_cast<std::size_t>(d)];
+      c[3] += vi;
+      for (int d = 0; d < D; ++d) c[d] += vi * AA0[3 * i + static_cast<std::size_t>(d)];
     }
-    for (std::int64_t k = 0; k < nb; ++k)
-      for (int d = 0; d < D; ++d) AA0[3 * band[k] + static_cast<std::size_t>(d)] -= mean[d] / vol;
+    for (std::int64_t k = 0; k < nb; ++k) {
+      const Real* c = CS + 4 * std::size_t(I.comp_of[static_cast<std::size_t>(k)]);
+      for (int d = 0; d < D; ++d) AA0[3 * band[k] + static_cast<std::size_t>(d)] -= c[d] / c[3];
+    }
     mirror();
   }
 }

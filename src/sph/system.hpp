@@ -55,6 +55,15 @@ struct Options {
   bool interface_correction = true;
   int interface_iterations = 8;        ///< Jacobi sweeps per step for the interface vectors (warm)
   int interface_iterations_cold = 200; ///< the same after a neighbour rebuild (cold start)
+  /// Band particles whose kernel sum sum_j V_j W_ij (self included) is below this keep the plain
+  /// gradient: at a free surface, a splash or a corner the truncated support is the surface
+  /// condition, not an interface error, and the solve there has no stable solution.
+  Real interface_min_shepard = 0.75;
+  /// ... and those whose band pairs sum to less than this (sum_j V_j W_ij over the band; 0.47 at
+  /// least in the stacked column at rest), where a_i = (...) / that sum is unbounded.
+  Real interface_min_band_sum = 0.2;
+  /// Guard on the solution: |a_i| h_i at most this (0.76 at most in the stacked column at rest).
+  Real interface_max_ah = 4.0;
 };
 
 struct SymmetryPlane { Vec3 point = Vec3::Zero(), normal = Vec3::UnitZ(); };

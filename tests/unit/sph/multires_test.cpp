@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <omp.h>
 
@@ -222,6 +223,93 @@ TEST(SphMultiResolution, Slow_StackedPartsAtRest3D) {
   auto fine_only = single3d(16);
   const auto c = run_at_rest(fine_only, sph::Options{}, 0.15);
   EXPECT_LE(r.vmax, c.vmax);
+}
+
+// Particles entering and leaving the band: a coarse block (h0 = 2.0 mm) and a fine block
+// (h0 = 0.75 mm) start apart (no band) and collide at +-U, 2D, no walls, no gravity, c = 20 U.
+// The band forms between two free surfaces as they meet and changes every step. Before the set
+// dropped particles with a truncated support or a weak tie to the band (and bounded |a| h), a_i
+// = (...) / S_i went to 1e2-1e6 / h where S_i ~ 1e-7 and the run blew up at 1.3 ms (speeds of
+// 1e10 m/s). Now: momentum conserved to rounding (G_ij antisymmetric whatever the band is),
+// kinetic + internal energy at full steps within 1.3 % (the plain sum form: 1.2 %, the
+// time-integration error of the impulsive collision), no particle faster than 5 U (corner
+// particles are thrown off at 3.45 U, 3.2 U with the plain sum form).
+TEST(SphMultiResolution, CollidingBlocksBandForms2D) {
+  const Real cslh = 1.2, U = 1.0;
+  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
+  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
+  const Real L = nc * dxc, gap = 5e-3;
+  model::Model m;
+  m.sph_control.idim = 2;
+  sph::testing::FluidSpec f;
+  f.c0 = 20 * U;
+  const Index coarse = sph::testing::add_fluid_part(m, 1, f);
+  const Index fine = sph::testing::add_fluid_part(m, 2, f);
+  sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
+  sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+  sph::testing::Driver drv(m);
+  drv.initialize(Vec3::Zero());
+  auto& P = drv.particles();
+  for (std::size_t k = 0; k < P.n; ++k) P.v[k] = Vec3(P.part[k] == 0 ? U : -U, 0, 0);
+  auto totals = [&P](Vec3& mom, Real& ke, Real& ie) {
+    mom.setZero(); ke = 0; ie = 0;
+    for (std::size_t k = 0; k < P.n; ++k) {
+      mom += P.mass[k] * P.v[k];
+      ke += 0.5 * P.mass[k] * P.v[k].squaredNorm();
+      ie += P.mass[k] * P.e[k];
+    }
+  };
+  Vec3 mom0;
+  Real ke0, ie0;
+  totals(mom0, ke0, ie0);
+  Real pscale = 0;
+  for (std::size_t k = 0; k < P.n; ++k) pscale += P.mass[k] * U;
+  // energy at full steps: KE of (v^{n-1/2} + v^{n+1/2}) / 2 with e^n, by original index
+  std::vector<Vec3> v_prev(P.n), v_now(P.n);
+  std::vector<Real> e_prev(P.n), e_now(P.n), mass(P.n);
+  auto by_orig = [&P, &mass](std::vector<Vec3>& v, std::vector<Real>& e) {
+    for (std::size_t k = 0; k < P.n; ++k) {
+      const auto o = static_cast<std::size_t>(P.orig[k]);
+      v[o] = P.v[k]; e[o] = P.e[k]; mass[o] = P.mass[k];
+    }
+  };
+  by_orig(v_prev, e_prev);
+  double worst_e = 0, worst_p = 0, vmax = 0;
+  std::size_t near_max = 0;
+  while (drv.time() < 8e-3 && drv.cycle() < 5000) {  // about 270 cycles
+    drv.step();
+    by_orig(v_now, e_now);
+    Real ke = 0, ie = 0;
+    for (std::size_t o = 0; o < P.n; ++o) {
+      ke += 0.5 * mass[o] * (0.5 * (v_prev[o] + v_now[o])).squaredNorm();
+      ie += mass[o] * e_prev[o];
+    }
+    worst_e = std::max(worst_e, std::abs((ke + ie) / (ke0 + ie0) - 1));
+    v_prev = v_now;
+    e_prev = e_now;
+    Vec3 mom;
+    Real k1, i1;
+    totals(mom, k1, i1);
+    worst_p = std::max(worst_p, (mom - mom0).norm() / pscale);
+    // fine particles less than 4 mm ahead of the coarse block's front: the blocks are in contact
+    Real xc = -1e9;
+    for (std::size_t k = 0; k < P.n; ++k) {
+      vmax = std::max(vmax, double(P.v[k].norm()));
+      if (P.part[k] == 0) xc = std::max(xc, P.x[k][0]);
+    }
+    std::size_t near = 0;
+    for (std::size_t k = 0; k < P.n; ++k)
+      if (P.part[k] == 1 && P.x[k][0] < xc + 4e-3) ++near;
+    near_max = std::max(near_max, near);
+  }
+  std::printf("[multi-resolution collision 2D] %zu particles, t = %.2e s: max |dP| / (sum m U) = %.1e, max |E/E0 - 1| "
+              "= %.2e, max speed %.2f U, up to %zu fine particles less than 4 mm ahead of the coarse front\n", P.n, drv.time(),
+              worst_p, worst_e, vmax / U, near_max);
+  EXPECT_GE(drv.time(), 8e-3);
+  EXPECT_LT(worst_p, 1e-12);
+  EXPECT_LT(worst_e, 0.03);
+  EXPECT_LT(vmax, 5 * U);  // corner particles thrown off by the impact: 3.45 U (plain sum form 3.2 U)
+  EXPECT_GT(near_max, 100u);  // the blocks met
 }
 
 TEST(SphMultiResolution, OneVsTwoThreadsBitIdentical) {
