@@ -1970,6 +1970,8 @@ std::size_t System::bytes() const {
   b += I.band.capacity() * 4 + I.mixed.capacity() + I.inset.capacity();  // multi-resolution only
   for (const auto& bp : I.band_pairs)
     b += (bp.row.capacity() + bp.row_end.capacity() + bp.j.capacity()) * 4 + bp.w.capacity() * sizeof(Real);
+  b += (I.shepard.capacity() + I.band_sum.capacity() + I.comp_sum.capacity() + I.work_blocks.capacity()) * sizeof(Real) +
+       (I.comp.capacity() + I.comp_of.capacity() + I.comp_root.capacity()) * 4;
   return b;
 }
 
