@@ -27,3 +27,9 @@ add_test(NAME cli_run_interrupt
   COMMAND ${Python3_EXECUTABLE} ${_cli}/interrupt_test.py $<TARGET_FILE:pontoon>
           ${PROJECT_SOURCE_DIR}/decks/verification/taylor_bar/taylor_bar.k)
 set_tests_properties(cli_run_interrupt PROPERTIES LABELS cli TIMEOUT 180 ENVIRONMENT "${_env}")
+
+# Every keyword marked support="simulated" changes a result: a pair of small decks per keyword
+# (tests/cli/simulated_test.py); keywords the engine does nothing with are listed there and fail.
+add_test(NAME cli_keywords_simulated
+  COMMAND ${Python3_EXECUTABLE} ${_cli}/simulated_test.py $<TARGET_FILE:pontoon>)
+set_tests_properties(cli_keywords_simulated PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${_env}")
