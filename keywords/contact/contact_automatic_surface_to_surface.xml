@@ -1,4 +1,4 @@
-<keyword name="*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE" support="simulated" id_pool="contact">
+<keyword name="*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE" support="parsed" id_pool="contact">
   <doc>Two-way penalty contact between segment surfaces A and B with automatic orientation. MORTAR selects the segment-to-segment mortar variant. Cards: optional ID/TITLE line (CID, HEADING), optional MPP line, then card 1 (surfaces A and B and their types: 0 segment set, 1 shell set, 2 part set, 3 part, 4 node set, 5 all), card 2 (friction, damping, birth/death), card 3 (penalty and thickness scales), then optional cards A-G. The second MPP line is read when the line after the first starts with '&amp;' in column 1.</doc>
   <option name="ID" order="1">
     <card name="id">

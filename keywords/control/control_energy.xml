@@ -1,4 +1,4 @@
-<keyword name="*CONTROL_ENERGY" support="simulated">
+<keyword name="*CONTROL_ENERGY" support="parsed">
   <doc>Which energies are computed: 1 not computed, 2 computed and included in the balance.</doc>
   <card name="1">
     <field name="HGEN" type="int" width="10" default="1"/>

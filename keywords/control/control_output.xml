@@ -1,4 +1,4 @@
-<keyword name="*CONTROL_OUTPUT" support="simulated">
+<keyword name="*CONTROL_OUTPUT" support="parsed">
   <doc>Printed-output and ASCII-file settings; cards 2 to 6 may be omitted.</doc>
   <card name="1">
     <field name="NPOPT" type="int" width="10" default="0"/>

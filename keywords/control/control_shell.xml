@@ -1,4 +1,4 @@
-<keyword name="*CONTROL_SHELL" support="simulated">
+<keyword name="*CONTROL_SHELL" support="parsed">
   <doc>Global shell settings; cards 2 to 5 may be omitted.</doc>
   <card name="1">
     <field name="WRPANG" type="real" width="10" default="20.0"/>

@@ -1,4 +1,4 @@
-<keyword name="*ELEMENT_SHELL_COMPOSITE" support="simulated" id_pool="element_shell">
+<keyword name="*ELEMENT_SHELL_COMPOSITE" support="parsed" id_pool="element_shell">
   <doc>One composite shell element per keyword: the element line, then ply lines (two plies per line: material, thickness, angle, ply ID) up to the next keyword.</doc>
   <card name="element">
     <field name="EID" type="int" width="8" required="true"/>

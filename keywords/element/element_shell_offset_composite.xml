@@ -1,4 +1,4 @@
-<keyword name="*ELEMENT_SHELL_OFFSET_COMPOSITE" support="simulated" id_pool="element_shell">
+<keyword name="*ELEMENT_SHELL_OFFSET_COMPOSITE" support="parsed" id_pool="element_shell">
   <doc>As *ELEMENT_SHELL_COMPOSITE with a reference-surface offset line after the element line.</doc>
   <card name="element">
     <field name="EID" type="int" width="8" required="true"/>

@@ -1,4 +1,4 @@
-<keyword name="*PART_COMPOSITE" support="simulated" id_pool="part">
+<keyword name="*PART_COMPOSITE" support="parsed" id_pool="part">
   <doc>Shell part whose layup is given ply by ply (two plies per line; one through-thickness integration point per ply; thickness is the sum of THICKi). SHRF blank means 1.0. One part per keyword.</doc>
   <card name="title" fixed_width="true">
     <field name="TITLE" type="string" width="80"/>

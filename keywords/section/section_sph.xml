@@ -6,7 +6,7 @@
     </card>
   </option>
   <option name="USER"/>
-  <option name="ELLIPSE"/>
+  <option name="ELLIPSE" support="ignored"/>
   <card name="1">
     <field name="SECID" type="int" width="10" required="true"/>
     <field name="CSLH" type="real" width="10" default="1.2"/>
@@ -15,7 +15,7 @@
     <field name="SPHINI" type="real" width="10" default="0.0"/>
     <field name="DEATH" type="real" width="10" default="1.0e20"/>
     <field name="START" type="real" width="10" default="0.0"/>
-    <field name="SPHKERN" type="int" width="10" default="0" allowed="0 1 2 3"/>
+    <field name="SPHKERN" type="int" width="10" default="0" allowed="0 1 2 3" simulated="0 1"/>
   </card>
   <card name="ellipse" when="OPTION(ELLIPSE)">
     <field name="HXCSLH" type="real" width="10"/>

@@ -1,4 +1,4 @@
-<keyword name="*SET_SOLID" support="parsed" id_pool="set_solid">
+<keyword name="*SET_SOLID" support="simulated" id_pool="set_solid">
   <doc>Solid element set: SID and SOLVER, then element IDs eight per line.</doc>
   <alias name="*SET_SOLID_LIST"/>
   <option name="TITLE">

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// @file
 /// @brief `pontoon check DECK [--json] [--strict]`: read and build, print a summary and every
-/// diagnostic. Exit 0 when the model is valid, 2 otherwise.
+/// diagnostic, the inputs the engine will not act on listed apart. Exit 0 when the model is
+/// valid (even with ignored inputs, which `pontoon run` refuses without --allow-ignored), 2
+/// otherwise; `--strict` makes every warning, ignored inputs included, an error.
 #include <fmt/format.h>
 
 #include <cstring>
@@ -67,7 +69,9 @@ int cmd_check(int argc, char** argv) {
   const keyword::Deck& deck = *deck_owner;
   auto* model_owner = new model::Model(model::build_model(deck, diag));
   model::Model& m = *model_owner;
+  if (!diag.has_errors()) report_unsimulated(m, diag);
   if (strict) diag.promote_warnings();
+  const std::size_t n_ignored = diag.ignored_count();
   const bool ok = !diag.has_errors();
 
   if (json) {
@@ -77,7 +81,11 @@ int cmd_check(int argc, char** argv) {
     j["title"] = m.title;
     j["errors"] = nlohmann::json::array();
     j["warnings"] = nlohmann::json::array();
-    for (const auto& d : diag.items()) (d.severity == Severity::Error ? j["errors"] : j["warnings"]).push_back(diag_json(d));
+    j["ignored"] = nlohmann::json::array();
+    for (const auto& d : diag.items()) {
+      (d.severity == Severity::Error ? j["errors"] : j["warnings"]).push_back(diag_json(d));
+      if (d.ignored && d.severity == Severity::Warning) j["ignored"].push_back(diag_json(d));
+    }
     j["counts"] = {{"nodes", m.nodes.size()},       {"solids", m.solids.size()},
                    {"shells", m.shells.size()},     {"sph_particles", m.sph.size()},
                    {"parts", m.parts.size()},       {"sections", m.section_index.size()},
@@ -125,12 +133,19 @@ int cmd_check(int argc, char** argv) {
   out += fmt::format("  end time: {}\n", m.termination.given ? fmt::format("{}", m.termination.endtim) : std::string("(not given)"));
   out += fmt::format("  physics: {}\n", physics_list(m.physics));
   std::fputs(out.c_str(), stdout);
-  std::printf("%zu warning(s), %zu error(s)\n", diag.warning_count(), diag.error_count());
+  std::printf("%zu warning(s), %zu error(s), %zu ignored input(s)\n", diag.warning_count() - n_ignored,
+              diag.error_count(), n_ignored);
   for (const auto& d : diag.items())
-    if (d.severity == Severity::Warning) std::printf("%s\n", d.to_string().c_str());
+    if (d.severity == Severity::Warning && !d.ignored) std::printf("%s\n", d.to_string().c_str());
+  if (n_ignored)
+    std::printf("ignored inputs: read, but the engine does not act on them (`pontoon run` refuses the deck unless "
+                "--allow-ignored is given):\n%s",
+                ignored_list(diag, 0).c_str());
   for (const auto& d : diag.items())
     if (d.severity == Severity::Error) std::printf("error: %s\n", d.to_string().c_str());
-  std::printf("%s\n", ok ? "OK: the model is valid" : "FAILED: the deck has errors");
+  if (!ok) std::printf("FAILED: the deck has errors\n");
+  else if (n_ignored) std::printf("valid, but %zu input(s) are ignored\n", n_ignored);
+  else std::printf("OK: the model is valid\n");
   return ok ? 0 : 2;
 }
 

@@ -19,6 +19,7 @@
 #include <omp.h>
 
 #include "app/commands.hpp"
+#include "app/common.hpp"
 #include "app/register_all.hpp"
 #include "core/diagnostics.hpp"
 #include "engine/output_sink.hpp"
@@ -42,9 +43,12 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 
 void usage(std::FILE* out) {
   fmt::print(out,
-             "usage: pontoon run DECK [-o DIR] [--threads N]\n"
+             "usage: pontoon run DECK [-o DIR] [--threads N] [--allow-ignored] [--progress S | --quiet]\n"
              "       pontoon i=DECK [ncpu=N] [o=DIR]\n"
-             "Runs an explicit analysis; output goes to DIR (default: the current directory).\n");
+             "Runs an explicit analysis; output goes to DIR (default: the current directory).\n"
+             "  --allow-ignored  run a deck that holds inputs the engine does not act on (keywords,\n"
+             "                   options or field values that are read but not simulated; `pontoon\n"
+             "                   check` lists them); without it such a deck is refused (exit 2)\n");
 }
 
 struct RunArgs {
@@ -53,6 +57,7 @@ struct RunArgs {
   int threads = 0;
   double progress_s = 2.0;
   bool help = false;
+  bool allow_ignored = false;
   std::string error;
 };
 
@@ -79,6 +84,7 @@ RunArgs parse(int argc, char** argv) {
       const std::string v = value(s);
       if (!v.empty()) a.progress_s = std::atof(v.c_str());
     } else if (s == "--quiet") a.progress_s = 0;
+    else if (s == "--allow-ignored") a.allow_ignored = true;
     else if (s.rfind("i=", 0) == 0 || s.rfind("I=", 0) == 0) a.deck = std::string(s.substr(2));
     else if (s.rfind("ncpu=", 0) == 0 || s.rfind("NCPU=", 0) == 0) a.threads = std::abs(std::atoi(std::string(s.substr(5)).c_str()));
     else if (s.rfind("o=", 0) == 0 || s.rfind("O=", 0) == 0) a.out_dir = std::string(s.substr(2));
@@ -109,9 +115,20 @@ int cmd_run(int argc, char** argv) {
   const keyword::Deck deck = keyword::read_deck(args.deck, keyword::SchemaRegistry::builtin(), diag);
   model::Model model;
   if (!diag.has_errors()) model = model::build_model(deck, diag);
-  for (const auto& d : diag.items()) fmt::print(stderr, "{}\n", d.to_string());
+  if (!diag.has_errors()) report_unsimulated(model, diag);
+  for (const auto& d : diag.items())
+    if (!d.ignored || d.severity == Severity::Error) fmt::print(stderr, "{}\n", d.to_string());
   if (diag.has_errors()) {
     fmt::print(stderr, "pontoon run: {} error(s) in {}; not running\n", diag.error_count(), args.deck);
+    return 2;
+  }
+  const std::size_t n_ignored = diag.ignored_count();
+  const std::string ignored_text = n_ignored ? ignored_list(diag, 0) : std::string();
+  if (n_ignored && !args.allow_ignored) {
+    fmt::print(stderr,
+               "pontoon run: {} input(s) in {} are read but not simulated:\n{}"
+               "pontoon run: not running; pass --allow-ignored to run without them\n",
+               n_ignored, args.deck, ignored_text);
     return 2;
   }
 
@@ -134,6 +151,8 @@ int cmd_run(int argc, char** argv) {
   const int threads = args.threads > 0 ? args.threads : omp_get_max_threads();
   fmt::print("pontoon run: {} ({} nodes, {} solids, {} shells, {} SPH particles), {} thread(s)\n", args.deck,
              model.nodes.size(), model.solids.size(), model.shells.size(), model.sph.size(), threads);
+  if (n_ignored)
+    fmt::print("pontoon run: --allow-ignored: {} input(s) are read but not simulated:\n{}", n_ignored, ignored_text);
   fmt::print("{}", sim->schedule().describe());
   std::fflush(stdout);
 
@@ -159,7 +178,10 @@ int cmd_run(int argc, char** argv) {
         names.push_back(fmt::format("{} ({})", st->name(), engine::phase_name(static_cast<state::Phase>(p))));
     log->active_stages(names);
     for (const auto& d : diag.items())
-      if (d.severity == Severity::Warning) log->warning(d.to_string());
+      if (d.severity == Severity::Warning && !d.ignored) log->warning(d.to_string());
+    if (n_ignored)
+      log->message(fmt::format("ignored inputs (--allow-ignored): {} input(s) are read but not simulated:\n{}", n_ignored,
+                               ignored_text));
   }
 #endif
   std::signal(SIGINT, on_signal);

@@ -7,6 +7,11 @@
 
 #include <cmath>
 
+#include <map>
+#include <vector>
+
+#include "app/register_all.hpp"
+#include "engine/coverage.hpp"
 #include "keyword/schema.hpp"
 
 namespace pontoon::app {
@@ -22,6 +27,41 @@ void print_diagnostics(const Diagnostics& diag, std::FILE* out) {
   for (const auto& d : diag.items()) {
     std::fprintf(out, "%s\n", d.to_string().c_str());
   }
+}
+
+void report_unsimulated(const model::Model& m, Diagnostics& diag) {
+  state::StageRegistry registry;
+  register_all(registry);
+  engine::report_unsimulated(m, registry, diag);
+}
+
+std::string ignored_list(const Diagnostics& diag, std::size_t per_group, const char* indent) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const Diagnostic*>> groups;
+  for (const auto& d : diag.items()) {
+    if (!d.ignored || d.severity != Severity::Warning) continue;
+    const std::string key = d.keyword.empty() ? std::string("(no keyword)") : d.keyword;
+    auto& g = groups[key];
+    if (g.empty()) order.push_back(key);
+    g.push_back(&d);
+  }
+  std::string out;
+  for (const auto& key : order) {
+    const auto& g = groups[key];
+    out += fmt::format("{}{} ({}):\n", indent, key, g.size());
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      if (per_group && k == per_group) {
+        out += fmt::format("{}  ... and {} more\n", indent, g.size() - k);
+        break;
+      }
+      const Diagnostic& d = *g[k];
+      const std::string where = d.loc.file.empty() ? std::string()
+                                : d.loc.line > 0 ? fmt::format("{}:{}: ", d.loc.file, d.loc.line)
+                                                 : fmt::format("{}: ", d.loc.file);
+      out += fmt::format("{}  {}{}\n", indent, where, d.message);
+    }
+  }
+  return out;
 }
 
 namespace {

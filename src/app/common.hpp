@@ -9,6 +9,8 @@
 #include "core/diagnostics.hpp"
 #include "keyword/deck.hpp"
 
+namespace pontoon::model { struct Model; }
+
 namespace pontoon::app {
 
 /// Read `path` against the built-in keyword schemas (throws pontoon::Error when the schemas
@@ -17,6 +19,14 @@ keyword::Deck load_deck(const std::string& path, Diagnostics& diag, bool strict 
 
 /// Print every diagnostic, one per line (`file:line: [warning: ]KEYWORD: message`).
 void print_diagnostics(const Diagnostics& diag, std::FILE* out);
+
+/// After a model built without errors: add the parts and contacts that no stage of the engine
+/// simulates to `diag` as ignored inputs (engine/coverage.hpp).
+void report_unsimulated(const model::Model& m, Diagnostics& diag);
+
+/// The inputs the engine does not act on (Diagnostic::ignored), grouped by keyword in deck
+/// order, at most `per_group` lines a keyword (0: all), each line indented by `indent`.
+std::string ignored_list(const Diagnostics& diag, std::size_t per_group, const char* indent = "  ");
 
 /// Append `s` as a JSON string literal (quotes included). Bytes that are not valid UTF-8 are
 /// written as the Latin-1 character of the same value, so the output is always valid JSON.

@@ -625,6 +625,11 @@ bool ContactFactory::needed_by(const model::Model& m) const {
   return false;
 }
 
+void ContactFactory::claim(const model::Model& m, state::Claims& c) const {
+  for (std::size_t i = 0; i < m.contacts.size(); ++i)
+    if (supported(m, m.contacts[i])) c.contact[i] = 1;
+}
+
 std::vector<std::unique_ptr<state::Stage>> ContactFactory::create(const model::Model& m, state::State& s) const {
   std::vector<std::unique_ptr<state::Stage>> out;
   for (std::size_t i = 0; i < m.contacts.size(); ++i)

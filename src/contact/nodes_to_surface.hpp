@@ -99,6 +99,7 @@ class ContactFactory final : public state::StageFactory {
  public:
   std::string_view name() const override { return "contact"; }
   bool needed_by(const model::Model& m) const override;
+  void claim(const model::Model& m, state::Claims& c) const override;
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override;
 };
 

@@ -24,8 +24,15 @@ void Diagnostics::warning(SourceLoc loc, std::string keyword, std::string field,
   add(Diagnostic{Severity::Warning, std::move(loc), std::move(keyword), std::move(field), std::move(message)});
 }
 
+void Diagnostics::ignored(SourceLoc loc, std::string keyword, std::string field, std::string message) {
+  Diagnostic d{Severity::Warning, std::move(loc), std::move(keyword), std::move(field), std::move(message)};
+  d.ignored = true;
+  add(std::move(d));
+}
+
 void Diagnostics::add(Diagnostic d) {
   if (d.severity == Severity::Error) ++n_errors_;
+  else if (d.ignored) ++n_ignored_;
   items_.push_back(std::move(d));
 }
 
@@ -36,6 +43,7 @@ void Diagnostics::append(const Diagnostics& other) {
 void Diagnostics::promote_warnings() {
   for (auto& d : items_) d.severity = Severity::Error;
   n_errors_ = items_.size();
+  n_ignored_ = 0;
 }
 
 }  // namespace pontoon

@@ -23,6 +23,10 @@ struct Diagnostic {
   std::string keyword;  ///< e.g. "*ELEMENT_SOLID" (empty when not inside a keyword)
   std::string field;    ///< LS-DYNA field name, e.g. "N8" (empty when not about one field)
   std::string message;
+  /// An input the engine will not act on (a keyword, option or field value that is read but not
+  /// simulated). Such a diagnostic is a warning; `pontoon check` lists these apart and `pontoon
+  /// run` refuses the deck unless `--allow-ignored` is given.
+  bool ignored = false;
 
   std::string to_string() const;
 };
@@ -32,12 +36,16 @@ class Diagnostics {
  public:
   void error(SourceLoc loc, std::string keyword, std::string field, std::string message);
   void warning(SourceLoc loc, std::string keyword, std::string field, std::string message);
+  /// A warning about an input the engine does not act on (Diagnostic::ignored).
+  void ignored(SourceLoc loc, std::string keyword, std::string field, std::string message);
   void add(Diagnostic d);
   void append(const Diagnostics& other);
 
   bool has_errors() const { return n_errors_ > 0; }
   std::size_t error_count() const { return n_errors_; }
   std::size_t warning_count() const { return items_.size() - n_errors_; }
+  /// Number of warnings about inputs the engine does not act on.
+  std::size_t ignored_count() const { return n_ignored_; }
   const std::vector<Diagnostic>& items() const { return items_; }
 
   /// Turn every warning into an error (`--strict`).
@@ -46,6 +54,7 @@ class Diagnostics {
  private:
   std::vector<Diagnostic> items_;
   std::size_t n_errors_ = 0;
+  std::size_t n_ignored_ = 0;
 };
 
 /// Exception for unrecoverable failures outside deck reading (I/O, internal errors).

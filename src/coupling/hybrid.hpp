@@ -100,6 +100,8 @@ class HybridFactory final : public state::StageFactory {
  public:
   std::string_view name() const override { return "coupling.hybrid"; }
   bool needed_by(const model::Model& m) const override;
+  /// The coupling acts on parts the solid and SPH factories already simulate: claims nothing.
+  void claim(const model::Model&, state::Claims&) const override {}
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override;
   /// The coupling behind the last create() (tests).
   std::shared_ptr<HybridCoupling> last() const { return last_; }

@@ -1,4 +1,5 @@
 add_library(pontoon_engine STATIC
+  coverage.cpp
   schedule.cpp
   simulation.cpp
   initial_conditions.cpp

@@ -95,6 +95,7 @@ class BodyLoadFactory final : public state::StageFactory {
  public:
   std::string_view name() const override { return "body_loads"; }
   bool needed_by(const model::Model& m) const override { return !m.body_loads.empty(); }
+  void claim(const model::Model&, state::Claims&) const override {}  // loads nodes, owns no part
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
     std::vector<std::unique_ptr<state::Stage>> out;
     out.push_back(std::make_unique<BodyLoadEvalStage>(m, s));
@@ -163,6 +164,7 @@ class SpcStage final : public state::Stage {
 class SpcFactory final : public state::StageFactory {
  public:
   std::string_view name() const override { return "spc"; }
+  void claim(const model::Model&, state::Claims&) const override {}  // constrains nodes, owns no part
   bool needed_by(const model::Model& m) const override {
     if (!m.spcs.empty()) return true;
     for (auto tc : m.nodes.tc)
@@ -248,6 +250,7 @@ class PrescribedMotionStage final : public state::Stage {
 class PrescribedMotionFactory final : public state::StageFactory {
  public:
   std::string_view name() const override { return "prescribed_motion"; }
+  void claim(const model::Model&, state::Claims&) const override {}  // moves nodes, owns no part
   bool needed_by(const model::Model& m) const override {
     for (const auto& pm : m.prescribed_motions)
       if (pm.target != model::MotionTarget::RigidPart) return true;

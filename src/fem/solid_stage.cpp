@@ -899,6 +899,15 @@ class SolidFactory final : public state::StageFactory {
     }
     return false;
   }
+  void claim(const model::Model& m, state::Claims& c) const override {
+    // Every deformable solid part: materials or element forms the stage cannot handle stop the
+    // set-up with an error (solid_groups.cpp), never silently.
+    for (std::size_t e = 0; e < m.solids.size(); ++e) {
+      const Index p = m.solids.part[e];
+      const Index mi = m.parts[p].material;
+      if (mi >= 0 && m.materials[mi].kind != model::MaterialKind::Rigid) c.part[p] = 1;
+    }
+  }
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
     std::vector<std::unique_ptr<state::Stage>> out;
     out.push_back(std::make_unique<SolidStage>(m, s));

@@ -274,7 +274,7 @@ class Reader {
       }
       if (!in_block) {
         if (!warned_orphan && !trim(line).empty()) {
-          diag_.warning({ctx.path, static_cast<int>(no)}, "", "", "data line before the first keyword ignored");
+          diag_.ignored({ctx.path, static_cast<int>(no)}, "", "", "data line before the first keyword ignored");
           warned_orphan = true;
         }
         continue;
@@ -351,7 +351,7 @@ class Reader {
     }
     if (n.rfind("INCLUDE_", 0) == 0) {
       directive(blk, ctx);
-      diag_.warning(loc(ctx, blk.line), blk.written, "",
+      diag_.ignored(loc(ctx, blk.line), blk.written, "",
                     "this include variant is not supported: the file is not read");
       return true;
     }
@@ -424,7 +424,7 @@ class Reader {
       if (us == 0) break;
     }
     if (opts_.strict) diag_.error(loc(ctx, blk.line), blk.written, "", msg);
-    else diag_.warning(loc(ctx, blk.line), blk.written, "", msg);
+    else diag_.ignored(loc(ctx, blk.line), blk.written, "", msg);
   }
 
   // ---------------------------------------------------------------- includes
@@ -857,7 +857,7 @@ class Reader {
         }
         if (s.size() > col && !warned_wide && !quiet && !trim(s.substr(col)).empty()) {
           warned_wide = true;
-          r.diag_.warning(r.loc(ctx, l.no), blk.written, "",
+          r.diag_.ignored(r.loc(ctx, l.no), blk.written, "",
                           fmt::format("characters after column {} ignored (card {}){}", col, c.name,
                                       rec.format == Format::Fixed ? "; long format needs LONG=Y or a '+' suffix" : ""));
         }
@@ -896,7 +896,7 @@ class Reader {
       bool extra = false;
       for (; t < tok.size(); ++t) extra = extra || !tok[t].empty();
       if (extra && !quiet)
-        r.diag_.warning(r.loc(ctx, line), blk.written, "", fmt::format("values after the last field of card {} ignored", c.name));
+        r.diag_.ignored(r.loc(ctx, line), blk.written, "", fmt::format("values after the last field of card {} ignored", c.name));
     }
 
     /// A card that is absent although it is not optional: defaults, or an error if required.
@@ -1023,7 +1023,7 @@ class Reader {
         ++extra;
       }
       if (extra)
-        diag_.warning(loc(ctx, first), blk.written, "",
+        diag_.ignored(loc(ctx, first), blk.written, "",
                       fmt::format("{} data line{} after the last card ignored", extra, extra == 1 ? "" : "s"));
     }
   }

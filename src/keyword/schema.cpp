@@ -40,6 +40,28 @@ const char* to_string(Support s) {
   return "?";
 }
 
+bool FieldSchema::value_ignored(double x) const {
+  if (ignored) return x != default_number.value_or(0.0);
+  if (simulated.empty()) return false;
+  if (default_number && x == *default_number) return false;
+  return std::find(simulated.begin(), simulated.end(), x) == simulated.end();
+}
+
+bool FieldSchema::text_ignored(const std::string& upper) const {
+  if (ignored) return !upper.empty() && upper != to_upper(default_text.value_or(""));
+  if (simulated_text.empty() || upper.empty()) return false;
+  return std::find(simulated_text.begin(), simulated_text.end(), upper) == simulated_text.end();
+}
+
+std::string FieldSchema::support_note() const {
+  if (ignored) return name;
+  if (simulated.empty() && simulated_text.empty()) return {};
+  std::string out = name + " other than";
+  for (double x : simulated) out += fmt::format(" {}", x);
+  for (const auto& t : simulated_text) out += " " + t;
+  return out;
+}
+
 namespace {
 
 /// Reads one XML file; every problem is reported as `file:line: message`.
@@ -128,7 +150,7 @@ class XmlLoader {
 
   FieldSchema field(const pugi::xml_node& n) {
     FieldSchema f;
-    check_attributes(n, {"name", "type", "width", "default", "required", "allowed", "doc"});
+    check_attributes(n, {"name", "type", "width", "default", "required", "allowed", "support", "simulated", "doc"});
     f.name = to_upper(trim(n.attribute("name").value()));
     if (f.name.empty()) error(n, "<field> without a name");
     std::string t = to_upper(trim(n.attribute("type").value()));
@@ -151,22 +173,36 @@ class XmlLoader {
         else f.default_number = x;
       }
     }
-    if (pugi::xml_attribute a = n.attribute("allowed")) {
-      std::string s = a.value();
-      std::replace(s.begin(), s.end(), ',', ' ');
-      std::istringstream is(s);
-      std::string tok;
-      while (is >> tok) {
-        if (f.type == FieldType::String) {
-          f.allowed_text.push_back(to_upper(tok));
-        } else {
-          double x = 0.0;
-          if (parse_real(tok, x) != NumStatus::Ok) error(n, fmt::format("field {}: allowed value \"{}\" is not a number", f.name, tok));
-          else f.allowed.push_back(x);
-        }
-      }
+    value_list(n, f, "allowed", f.allowed, f.allowed_text);
+    value_list(n, f, "simulated", f.simulated, f.simulated_text);
+    if (pugi::xml_attribute a = n.attribute("support")) {
+      const std::string sup = to_upper(trim(a.value()));
+      if (sup == "IGNORED") f.ignored = true;
+      else if (sup != "SIMULATED") error(n, fmt::format("field {}: support=\"{}\" must be simulated or ignored", f.name, a.value()));
+      if (f.ignored && (!f.simulated.empty() || !f.simulated_text.empty()))
+        error(n, fmt::format("field {}: support=\"ignored\" and simulated=\"...\" exclude each other", f.name));
     }
     return f;
+  }
+
+  /// A list attribute of values ("allowed", "simulated"), numbers or upper-case text by field type.
+  void value_list(const pugi::xml_node& n, const FieldSchema& f, const char* attr, std::vector<double>& nums,
+                  std::vector<std::string>& texts) {
+    pugi::xml_attribute a = n.attribute(attr);
+    if (!a) return;
+    std::string s = a.value();
+    std::replace(s.begin(), s.end(), ',', ' ');
+    std::istringstream is(s);
+    std::string tok;
+    while (is >> tok) {
+      if (f.type == FieldType::String) {
+        texts.push_back(to_upper(tok));
+      } else {
+        double x = 0.0;
+        if (parse_real(tok, x) != NumStatus::Ok) error(n, fmt::format("field {}: {} value \"{}\" is not a number", f.name, attr, tok));
+        else nums.push_back(x);
+      }
+    }
   }
 
   CardSchema card(const pugi::xml_node& n, std::size_t index) {
@@ -234,9 +270,14 @@ class XmlLoader {
         if (a.size() < 2 || a[0] != '*') error(c, fmt::format("alias \"{}\" must start with '*'", a));
         else k.aliases.push_back(a);
       } else if (en == "option") {
-        check_attributes(c, {"name", "order", "doc"});
+        check_attributes(c, {"name", "order", "support", "doc"});
         OptionSchema o;
         o.name = to_upper(trim(c.attribute("name").value()));
+        if (pugi::xml_attribute a = c.attribute("support")) {
+          const std::string osup = to_upper(trim(a.value()));
+          if (osup == "IGNORED") o.ignored = true;
+          else if (osup != "SIMULATED") error(c, fmt::format("option {}: support=\"{}\" must be simulated or ignored", o.name, a.value()));
+        }
         if (!o.name.empty() && o.name[0] == '_') o.name.erase(0, 1);
         if (o.name.empty()) error(c, "<option> without a name");
         o.order = c.attribute("order").as_int(0);

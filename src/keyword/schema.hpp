@@ -32,7 +32,20 @@ struct FieldSchema {
   std::optional<std::string> default_text;///< default for String fields
   std::vector<double> allowed;            ///< allowed numeric values (empty = any)
   std::vector<std::string> allowed_text;  ///< allowed string values (upper case; empty = any)
+  /// support="ignored": the engine does not act on the field; a value other than the default
+  /// is reported as an ignored input (keywords/README.md, "Support of fields and options").
+  bool ignored = false;
+  /// simulated="v1 v2 ...": the only values the engine acts on (empty = every allowed value);
+  /// any other value given in the deck is reported as an ignored input.
+  std::vector<double> simulated;
+  std::vector<std::string> simulated_text;
   std::string doc;
+
+  /// True when the engine does not act on this value (given in the deck, not defaulted).
+  bool value_ignored(double x) const;
+  bool text_ignored(const std::string& upper) const;
+  /// The field's support flags, for docs ("" when the field is simulated for every value).
+  std::string support_note() const;
 };
 
 class Predicate;  // defined in keyword/predicate.hpp
@@ -63,6 +76,7 @@ struct OptionSchema {
   std::string name;                     ///< upper case, without the leading underscore
   std::vector<CardSchema> cards;        ///< cards inserted before the data cards, in order
   int order = 0;                        ///< position among pre-cards (lower first; contact: ID before MPP)
+  bool ignored = false;                 ///< support="ignored": read, but the engine does not act on it
 };
 
 /// A keyword layout: the base name, aliases, options and card groups.

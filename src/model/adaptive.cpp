@@ -57,7 +57,7 @@ void expand_adaptive_solid_to_sph(BuildContext& ctx) {
   Id next_id = ctx.next_generated_id();
   for (auto& a : m.adaptive_solid_to_sph) {
     if (a.icpl != 1 || a.iopt != 0) {
-      ctx.diag.warning(a.loc, kKeyword, a.icpl != 1 ? "ICPL" : "IOPT",
+      ctx.diag.ignored(a.loc, kKeyword, a.icpl != 1 ? "ICPL" : "IOPT",
                        fmt::format("ICPL = {}, IOPT = {}: only particles bound to their solids from the start "
                                    "(ICPL = 1, IOPT = 0) are simulated; the solids of IPID stay plain solids",
                                    a.icpl, a.iopt));
@@ -77,7 +77,7 @@ void expand_adaptive_solid_to_sph(BuildContext& ctx) {
       is_parent[p] = 1;
       if (mat == kInvalidIndex) { mat = m.parts[p].material; eos = m.parts[p].eos; }
       else if (m.parts[p].material != mat || m.parts[p].eos != eos)
-        ctx.diag.warning(a.loc, kKeyword, "IPID",
+        ctx.diag.ignored(a.loc, kKeyword, "IPID",
                          fmt::format("part {} has another material or EOS than the first part of IPID; the "
                                      "particles of part {} all use the first part's",
                                      m.parts[p].id, a.ipsph));

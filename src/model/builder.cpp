@@ -9,6 +9,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "keyword/lexer.hpp"
 #include "model/binders/binder.hpp"
 
 namespace pontoon::model {
@@ -199,6 +200,65 @@ void check_foreign_clashes(BuildContext& ctx) {
   }
 }
 
+/// Does any field or option of the layout carry a support restriction (once per block: most
+/// keywords, *NODE and the element tables among them, have none, and their rows are not walked).
+bool has_support_flags(const keyword::KeywordSchema* k) {
+  auto flagged = [](const keyword::CardSchema& c) {
+    for (const auto& f : c.fields)
+      if (f.ignored || !f.simulated.empty() || !f.simulated_text.empty()) return true;
+    return false;
+  };
+  bool any = false;
+  for (const auto& o : k->options) {
+    any = any || o.ignored;
+    for (const auto& c : o.cards) any = any || flagged(c);
+  }
+  for (const auto& g : k->groups)
+    for (const auto& c : g.cards) any = any || flagged(c);
+  return any;
+}
+
+/// The options and field values of a bound block that the engine does not act on, as declared in
+/// keywords/ (support="ignored", simulated="..."): each becomes an ignored-input diagnostic.
+void report_ignored_values(BuildContext& ctx, const Record& rec) {
+  if (!has_support_flags(rec.schema)) return;
+  for (const auto& o : rec.schema->options)
+    if (o.ignored && rec.has_option(o.name))
+      ctx.ignored(rec, rec.line, "", fmt::format("option _{} is read but not simulated", o.name));
+  std::set<std::string> said;  // one message per field and value in a block (tables repeat rows)
+  for (const keyword::Card& c : rec.cards) {
+    if (!c.schema) continue;
+    for (std::size_t f = 0; f < c.schema->fields.size() && c.first + f < rec.values.size(); ++f) {
+      const keyword::FieldSchema& fs = c.schema->fields[f];
+      if (!fs.ignored && fs.simulated.empty() && fs.simulated_text.empty()) continue;
+      const Value& v = rec.values[c.first + f];
+      if (v.defaulted || v.kind == Value::Kind::Blank) continue;
+      std::string shown;
+      if (v.kind == Value::Kind::String) {
+        const std::string t = keyword::to_upper(ctx.deck.string(v.s));
+        if (!fs.text_ignored(t)) continue;
+        shown = ctx.deck.string(v.s);
+      } else {
+        const double x = v.kind == Value::Kind::Int ? static_cast<double>(v.i) : v.r;
+        if (!fs.value_ignored(x)) continue;
+        shown = v.kind == Value::Kind::Int ? fmt::format("{}", v.i) : fmt::format("{}", v.r);
+      }
+      if (!said.insert(fs.name + "=" + shown).second) continue;
+      std::string what = fmt::format("{} = {} is read but not simulated", fs.name, shown);
+      if (fs.ignored) {
+        what += fs.default_number ? fmt::format(" (the default {} is used)", *fs.default_number)
+                                  : std::string(" (the field has no effect)");
+      } else {
+        std::string vals;
+        for (double x : fs.simulated) vals += fmt::format("{}{}", vals.empty() ? "" : ", ", x);
+        for (const auto& t : fs.simulated_text) vals += (vals.empty() ? "" : ", ") + t;
+        what += fmt::format(" (simulated: {})", vals);
+      }
+      ctx.ignored(rec, c.line, fs.name, what);
+    }
+  }
+}
+
 }  // namespace
 
 Binder find_binder(const Record& rec) {
@@ -261,17 +321,24 @@ Model build_model(const keyword::Deck& deck, Diagnostics& diag) {
     if (rec.directive || !rec.schema) continue;  // directives; unknown keywords (reported by the reader)
     const std::string& kw = rec.keyword();
     if (structural(kw)) continue;
+    auto not_simulated = [&] {
+      std::string name = kw;
+      for (const auto& o : rec.options)
+        if (o != "TITLE" && o != "ID") name += "_" + o;
+      if (warned.insert(name).second)
+        ctx.ignored(rec, rec.line, "", fmt::format("{} is read but not simulated", name));
+    };
     if (Binder b = find_binder(rec)) {
       b(ctx, rec);
+      // keywords/ is the statement of support: a block that has a binder but is not marked
+      // simulated (its binder keeps data other keywords read) is still an ignored input.
+      if (rec.schema->support != keyword::Support::Simulated) not_simulated();
+      else report_ignored_values(ctx, rec);
       continue;
     }
     if (rec.schema->support == keyword::Support::Ignored) continue;
     register_foreign(ctx, rec);
-    std::string name = kw;
-    for (const auto& o : rec.options)
-      if (o != "TITLE" && o != "ID") name += "_" + o;
-    if (warned.insert(name).second)
-      ctx.warning(rec, rec.line, "", fmt::format("{} is read but not simulated", name));
+    not_simulated();
   }
   // Generated nodes and particles (they need every part, material and ID of pass 1).
   for (auto& f : ctx.generators) f();

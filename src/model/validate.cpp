@@ -31,8 +31,8 @@ const char* section_needed(int k) {
 void part_error(BuildContext& ctx, const Part& p, std::string field, std::string msg) {
   ctx.diag.error(p.loc, p.composite ? "*PART_COMPOSITE" : "*PART", std::move(field), std::move(msg));
 }
-void part_warning(BuildContext& ctx, const Part& p, std::string field, std::string msg) {
-  ctx.diag.warning(p.loc, p.composite ? "*PART_COMPOSITE" : "*PART", std::move(field), std::move(msg));
+void part_ignored(BuildContext& ctx, const Part& p, std::string field, std::string msg) {
+  ctx.diag.ignored(p.loc, p.composite ? "*PART_COMPOSITE" : "*PART", std::move(field), std::move(msg));
 }
 
 bool is_rigid(const Model& m, Index part) {
@@ -113,7 +113,7 @@ void validate(BuildContext& ctx) {
       const bool sph_eos = kind == 3 && (mat.kind == MaterialKind::Elastic || mat.kind == MaterialKind::PlasticKinematic ||
                                          mat.kind == MaterialKind::PiecewiseLinear);
       if (p.eos >= 0 && mat.kind != MaterialKind::Null && !sph_eos)
-        part_warning(ctx, p, "EOSID",
+        part_ignored(ctx, p, "EOSID",
                      fmt::format("part {}: EOS {} is ignored by {} (only *MAT_NULL uses an EOS here)", p.id,
                                  m.eos[p.eos].id, material_keyword(mat.kind)));
       if (kind == 3 && mat.kind == MaterialKind::CompositeDamage)

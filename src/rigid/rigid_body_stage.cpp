@@ -496,6 +496,12 @@ class RigidFactory final : public state::StageFactory {
       if (p.material >= 0 && m.materials[p.material].kind == model::MaterialKind::Rigid) return true;
     return false;
   }
+  void claim(const model::Model& m, state::Claims& c) const override {
+    for (std::size_t p = 0; p < m.parts.size(); ++p) {
+      const Index mi = m.parts[p].material;
+      if (mi >= 0 && m.materials[mi].kind == model::MaterialKind::Rigid) c.part[p] = 1;
+    }
+  }
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override {
     std::vector<std::unique_ptr<state::Stage>> out;
     out.push_back(std::make_unique<RigidBodyStage>(m, s));

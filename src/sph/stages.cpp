@@ -96,6 +96,11 @@ class UpdateStage final : public state::Stage {
 
 bool SphFactory::needed_by(const model::Model& m) const { return m.sph.size() > 0; }
 
+void SphFactory::claim(const model::Model& m, state::Claims& c) const {
+  for (std::size_t k = 0; k < m.sph.size(); ++k)
+    if (m.sph.part[k] >= 0) c.part[m.sph.part[k]] = 1;
+}
+
 std::vector<std::unique_ptr<state::Stage>> SphFactory::create(const model::Model& m, state::State& s) const {
   auto ps = std::make_shared<state::ParticleSet>();
   s.particles = ps;

@@ -24,6 +24,7 @@ class SphFactory final : public state::StageFactory {
   explicit SphFactory(Options opt = {}) : opt_(opt) {}
   std::string_view name() const override { return "sph"; }
   bool needed_by(const model::Model& m) const override;
+  void claim(const model::Model& m, state::Claims& c) const override;
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model& m, state::State& s) const override;
   /// The system behind the last create() (tests and benchmarks).
   std::shared_ptr<System> last_system() const { return last_; }

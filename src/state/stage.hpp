@@ -82,11 +82,20 @@ class Stage {
   virtual std::string health_check(const StepContext& ctx) const { return {}; }
 };
 
+/// The model items that a factory's stages act on (engine/coverage.hpp reports every item that no
+/// factory claims as an input the engine does not simulate).
+struct Claims {
+  std::vector<std::uint8_t> part;     ///< per dense part: its elements get mass, forces or motion
+  std::vector<std::uint8_t> contact;  ///< per contact definition (Model::contacts)
+};
+
 class StageFactory {
  public:
   virtual ~StageFactory() = default;
   virtual std::string_view name() const = 0;
   virtual bool needed_by(const model::Model& m) const = 0;
+  /// Mark the parts and contacts this factory's stages simulate (sized to the model by the caller).
+  virtual void claim(const model::Model& m, Claims& c) const = 0;
   virtual std::vector<std::unique_ptr<Stage>> create(const model::Model& m, State& s) const = 0;
 };
 

@@ -593,6 +593,9 @@ def build_table():
     hss = [kw("*SET_SOLID", (9,), (7, 8)), kw("*DATABASE_ELOUT", (0.01,))]
     entry("*DATABASE_HISTORY_SOLID_SET", c.add(*hss), c.add(*hss, kw("*DATABASE_HISTORY_SOLID_SET", (9,))),
           output("elout", row(7), row(8)), "solid set {7, 8} in elout")
+    hs9 = [kw("*DATABASE_ELOUT", (0.01,)), kw("*DATABASE_HISTORY_SOLID_SET", (9,))]
+    entry("*SET_SOLID", c.add(kw("*SET_SOLID", (9,), (7,)), *hs9), c.add(kw("*SET_SOLID", (9,), (7, 8)), *hs9),
+          output("elout", row(8)), "solid set 9 {7} -> {7, 8} in elout")
     entry("*DATABASE_RBDOUT", r, r.add(kw("*DATABASE_RBDOUT", (0.01,))), output("rbdout", r"\b2\b"), "rbdout requested")
     entry("*DATABASE_RCFORC", s, s.add(kw("*DATABASE_RCFORC", (1.0e-4,))), output("rcforc", r"\d"), "rcforc requested")
     hsph = kw("*DATABASE_HISTORY_SPH", (14,))

@@ -21,9 +21,9 @@ ATTRS = {
     "keyword": ({"name", "support"}, {"id_pool"}),
     "doc": (set(), set()),
     "alias": ({"name"}, set()),
-    "option": ({"name"}, {"order"}),
+    "option": ({"name"}, {"order", "support"}),
     "card": ({"name"}, {"optional", "when", "fixed_width"}),
-    "field": ({"name", "type", "width"}, {"default", "required", "allowed", "doc"}),
+    "field": ({"name", "type", "width"}, {"default", "required", "allowed", "support", "simulated", "doc"}),
     "unused": ({"width"}, set()),
     "repeat": ({"name"}, set()),
 }
@@ -227,6 +227,18 @@ def check_card(card, where, err, fields_before, options, in_option):
             err("%s: default %r does not parse as %s" % (fw, d, typ))
         if d is not None and ch.get("required") == "true":
             err("%s: a required field should not carry a default" % fw)
+        sup = ch.get("support")
+        if sup is not None and sup not in ("simulated", "ignored"):
+            err("%s: support %r is not simulated or ignored" % (fw, sup))
+        sim = ch.get("simulated")
+        if sim is not None:
+            if sup == "ignored":
+                err("%s: support=\"ignored\" and simulated=\"...\" exclude each other" % fw)
+            if not sim.split():
+                err("%s: simulated is empty" % fw)
+            for v in sim.split():
+                if not parses(typ, v):
+                    err("%s: simulated value %r does not parse as %s" % (fw, v, typ))
         a = ch.get("allowed")
         if a is not None:
             vals = a.split()

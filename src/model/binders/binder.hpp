@@ -127,6 +127,8 @@ struct BuildContext {
   SourceLoc loc(const Record& rec, std::uint32_t line) const;
   void error(const Record& rec, std::uint32_t line, std::string field, std::string message);
   void warning(const Record& rec, std::uint32_t line, std::string field, std::string message);
+  /// An input the engine does not act on (Diagnostic::ignored): `check` lists it, `run` refuses it.
+  void ignored(const Record& rec, std::uint32_t line, std::string field, std::string message);
 
   /// Queue work for the second pass (after every block is bound).
   void later(std::function<void()> f) { deferred.push_back(std::move(f)); }

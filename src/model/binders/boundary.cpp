@@ -27,7 +27,7 @@ void bind_spc(BuildContext& ctx, const Record& rec, bool is_set) {
   const Id def_id = head.i("ID");
   const char* idf = is_set ? "NSID" : "NID";
   if (rec.has_option("BIRTH_DEATH"))
-    ctx.warning(rec, rec.line, "BIRTH", "the _BIRTH_DEATH times are read but not simulated (the constraint acts for the whole run)");
+    ctx.ignored(rec, rec.line, "BIRTH", "the _BIRTH_DEATH times are read but not simulated (the constraint acts for the whole run)");
   for (const Row& r : rows) {
     if (!r.find(idf) && !r.find("ID") && !r.find("NID") && !r.find("NSID")) continue;
     const Id target = r.i_any({idf, "NID", "NSID"});
@@ -39,7 +39,7 @@ void bind_spc(BuildContext& ctx, const Record& rec, bool is_set) {
     d.dof = dof_bits(ctx, rec, r);
     d.loc = ctx.loc(rec, r.line(idf));
     if (d.cid != 0)
-      ctx.warning(rec, r.line("CID"), "CID", "local coordinate system CID is not simulated (global DOFs used)");
+      ctx.ignored(rec, r.line("CID"), "CID", "local coordinate system CID is not simulated (global DOFs used)");
     const std::size_t dense = ctx.m.spc_definitions.size();
     ctx.m.spc_definitions.push_back(d);
     const std::uint32_t line = r.line(idf);
@@ -124,7 +124,7 @@ void bind_motion(BuildContext& ctx, const Record& rec, MotionTarget target) {
           else ctx.error(rec, line, "VID", fmt::format("VID = {}: vector {} has zero length", vid, vid));
         }
       } else if (vid < 0) {
-        ctx.warning(rec, line, "VID", "VID < 0 (local coordinate system) is not simulated; global axes used");
+        ctx.ignored(rec, line, "VID", "VID < 0 (local coordinate system) is not simulated; global axes used");
       }
     });
   }

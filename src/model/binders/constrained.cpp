@@ -19,7 +19,7 @@ void bind_constrained_nodal_rigid_body(BuildContext& ctx, const Record& rec) {
     b.drflag = static_cast<int>(r.i("DRFLAG"));
     b.rrflag = static_cast<int>(r.i("RRFLAG"));
     if (b.drflag != 0 || b.rrflag != 0)
-      ctx.warning(rec, r.line("DRFLAG"), "DRFLAG", "release flags DRFLAG/RRFLAG are not simulated");
+      ctx.ignored(rec, r.line("DRFLAG"), "DRFLAG", "release flags DRFLAG/RRFLAG are not simulated");
     const Id nsid = r.i("NSID"), pnode = r.i("PNODE");
     const std::size_t dense = ctx.m.nodal_rigid_bodies.size();
     ctx.m.nodal_rigid_bodies.push_back(b);

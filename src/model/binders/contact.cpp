@@ -78,7 +78,7 @@ void bind_contact(BuildContext& ctx, const Record& rec) {
   if (!ok) return;
   c.sstyp = static_cast<SetType>(sst);
   c.mstyp = static_cast<SetType>(mst);
-  if (c.fs < 0) ctx.warning(rec, line, "FS", "FS < 0 (friction from *PART_CONTACT) is not simulated");
+  if (c.fs < 0) ctx.ignored(rec, line, "FS", "FS < 0 (friction from *PART_CONTACT) is not simulated");
   const Id sbox = r.i_any({"SABOXID", "SBOXID"}), mbox = r.i_any({"SBBOXID", "MBOXID"}), lcidab = r.i("LCIDAB");
   const std::size_t dense = ctx.m.contacts.size();
   ctx.m.contacts.push_back(std::move(c));

@@ -232,6 +232,10 @@ void BuildContext::warning(const Record& rec, std::uint32_t line, std::string fi
   diag.warning(loc(rec, line), rec.keyword(), std::move(field), std::move(message));
 }
 
+void BuildContext::ignored(const Record& rec, std::uint32_t line, std::string field, std::string message) {
+  diag.ignored(loc(rec, line), rec.keyword(), std::move(field), std::move(message));
+}
+
 bool BuildContext::define(Space s, IdMap& map, Id id, Index index, const Record& rec,
                           std::uint32_t line, std::string_view field) {
   if (map.insert(id, index)) {
@@ -319,7 +323,7 @@ Index BuildContext::ref(Space s, Id id, const Record& rec, std::uint32_t line, s
   if (auto pool = foreign.find(space_pool(s)); pool != foreign.end()) {
     if (auto f = pool->second.find(id); f != pool->second.end()) {
       if (!foreign_warned.insert({static_cast<int>(s), id}).second) return kInvalidIndex;
-      warning(rec, line, std::string(field),
+      ignored(rec, line, std::string(field),
               fmt::format("{}{} = {}: {} {} is defined by {}, which is read but not simulated", sep, field, id,
                           space_name(s), id, f->second->keyword()));
       return kInvalidIndex;

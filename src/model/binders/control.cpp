@@ -38,7 +38,7 @@ void bind_control_timestep(BuildContext& ctx, const Record& rec) {
   t.erode = ii(r, "ERODE");
   t.ms1st = ii(r, "MS1ST");
   if (t.tssfac < 0)
-    ctx.warning(rec, r.line("TSSFAC"), "TSSFAC", "TSSFAC < 0 (scale factor from a curve) is not simulated");
+    ctx.ignored(rec, r.line("TSSFAC"), "TSSFAC", "TSSFAC < 0 (scale factor from a curve) is not simulated");
   if (t.tssfac > 1)
     ctx.warning(rec, r.line("TSSFAC"), "TSSFAC", fmt::format("TSSFAC = {} exceeds 1: the time step may be unstable", t.tssfac));
   if (t.dtinit < 0) ctx.error(rec, r.line("DTINIT"), "DTINIT", fmt::format("DTINIT = {} must be >= 0", t.dtinit));

@@ -129,7 +129,9 @@ void bind_database_history_node_set(BuildContext& ctx, const Record& rec) {
 
 void bind_database_history_sph(BuildContext& ctx, const Record& rec) {
   auto ids = list_ids(ctx, rec);
-  const bool set = rec.has_option("SET");
+  // *DATABASE_HISTORY_SPH_SET has a layout file of its own (not an option of *..._SPH).
+  const std::string& kw = rec.keyword();
+  const bool set = rec.has_option("SET") || (kw.size() > 4 && kw.compare(kw.size() - 4, 4, "_SET") == 0);
   ctx.later([&ctx, &rec, ids, set] {
     for (const auto& x : *ids) {
       if (set) {

@@ -42,7 +42,7 @@ void bind_define_vector(BuildContext& ctx, const Record& rec) {
     if ((v.head - v.tail).norm() == 0)
       ctx.error(rec, r.line("VID"), "XH", fmt::format("vector {} has zero length (head = tail)", v.id));
     if (r.i("CID") != 0)
-      ctx.warning(rec, r.line("CID"), "CID", fmt::format("vector {}: local coordinate system CID is not simulated (global used)", v.id));
+      ctx.ignored(rec, r.line("CID"), "CID", fmt::format("vector {}: local coordinate system CID is not simulated (global used)", v.id));
     const Index dense = static_cast<Index>(ctx.m.vectors.size());
     if (!ctx.define(Space::Vector, ctx.m.vector_index, v.id, dense, rec, r.line("VID"), "VID")) continue;
     ctx.m.vectors.push_back(v);
@@ -112,7 +112,7 @@ void bind_define_sph_mesh_box(BuildContext& ctx, const Record& rec) {
   static const char* len_names[3] = {"XLEN", "YLEN", "ZLEN"};
   static const char* n_names[3] = {"NX", "NY", "NZ"};
   if (r.i("IDSEG") != 0)
-    ctx.warning(rec, l2, "IDSEG", fmt::format("IDSEG = {}: removing particles by a segment set is not simulated "
+    ctx.ignored(rec, l2, "IDSEG", fmt::format("IDSEG = {}: removing particles by a segment set is not simulated "
                                               "(every particle of the box is kept)", r.i("IDSEG")));
   if (!r.has("IPID") || ipid == 0) {
     ctx.error(rec, l2, "IPID", "IPID (part of the generated particles) is blank or 0");

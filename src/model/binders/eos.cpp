@@ -40,7 +40,7 @@ void bind_eos_gruneisen(BuildContext& ctx, const Record& rec) {
     if (p.v0 <= 0)
       ctx.error(rec, r.line("V0"), "V0", fmt::format("EOS {}: V0 = {} must be positive", r.i("EOSID"), p.v0));
     if (r.i("LCID") != 0)
-      ctx.warning(rec, r.line("LCID"), "LCID", fmt::format("EOS {}: energy deposition curve LCID is not simulated", r.i("EOSID")));
+      ctx.ignored(rec, r.line("LCID"), "LCID", fmt::format("EOS {}: energy deposition curve LCID is not simulated", r.i("EOSID")));
   }
   Eos e;
   e.kind = EosKind::Gruneisen;

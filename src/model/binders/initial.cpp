@@ -18,7 +18,7 @@ void bind_initial_velocity(BuildContext& ctx, const Record& rec) {
   iv.vr_exempt = Vec3(r.r("VXRE"), r.r("VYRE"), r.r("VZRE"));
   iv.irigid = static_cast<int>(r.i("IRIGID"));
   iv.icid = r.i("ICID");
-  if (iv.icid != 0) ctx.warning(rec, r.line("ICID"), "ICID", "local coordinate system ICID is not simulated (global used)");
+  if (iv.icid != 0) ctx.ignored(rec, r.line("ICID"), "ICID", "local coordinate system ICID is not simulated (global used)");
   const Id nsid = r.i("NSID"), nsidex = r.i("NSIDEX"), boxid = r.i("BOXID");
   const std::size_t dense = ctx.m.initial_velocities.size();
   ctx.m.initial_velocities.push_back(iv);
@@ -62,10 +62,10 @@ void bind_initial_velocity_generation(BuildContext& ctx, const Record& rec) {
     if (g.omega != 0 && g.axis.norm() == 0 && g.axis[0] != -999)
       ctx.error(rec, r.line("NX"), "NX", "OMEGA is given but the rotation axis NX NY NZ is zero");
     if (g.axis[0] == -999)
-      ctx.warning(rec, r.line("NX"), "NX", "NX = -999 (axis from two nodes) is not simulated");
+      ctx.ignored(rec, r.line("NX"), "NX", "NX = -999 (axis from two nodes) is not simulated");
     else if (g.axis.norm() > 0)
       g.axis /= g.axis.norm();
-    if (g.icid != 0) ctx.warning(rec, r.line("ICID"), "ICID", "local coordinate system ICID is not simulated (global used)");
+    if (g.icid != 0) ctx.ignored(rec, r.line("ICID"), "ICID", "local coordinate system ICID is not simulated (global used)");
     const Id id = r.i("ID");
     const std::size_t dense = ctx.m.initial_velocity_generations.size();
     ctx.m.initial_velocity_generations.push_back(g);
@@ -90,7 +90,7 @@ void bind_initial_velocity_node(BuildContext& ctx, const Record& rec) {
     v.v = Vec3(r.r("VX"), r.r("VY"), r.r("VZ"));
     v.vr = Vec3(r.r("VXR"), r.r("VYR"), r.r("VZR"));
     if (r.i("ICID") != 0)
-      ctx.warning(rec, r.line("ICID"), "ICID", "local coordinate system ICID is not simulated (global used)");
+      ctx.ignored(rec, r.line("ICID"), "ICID", "local coordinate system ICID is not simulated (global used)");
     ctx.m.initial_node_velocities.push_back(v);
     raws->push_back({r.i("NID"), r.line("NID")});
   }

@@ -15,7 +15,7 @@ void bind_body(BuildContext& ctx, const Record& rec, int axis) {
   b.sf = zdef(r.r("SF", 1.0), 1.0);
   b.center = Vec3(r.r("XC"), r.r("YC"), r.r("ZC"));
   b.cid = r.i("CID");
-  if (b.cid != 0) ctx.warning(rec, r.line("CID"), "CID", "local coordinate system CID is not simulated (global axis used)");
+  if (b.cid != 0) ctx.ignored(rec, r.line("CID"), "CID", "local coordinate system CID is not simulated (global axis used)");
   const Id lcid = r.i("LCID"), lciddr = r.i("LCIDDR");
   const std::size_t dense = ctx.m.body_loads.size();
   ctx.m.body_loads.push_back(b);

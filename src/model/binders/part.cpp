@@ -42,12 +42,12 @@ void bind_part(BuildContext& ctx, const Record& rec) {
     ctx.part_mid[dense] = mid;
     const std::uint32_t line = row.line("PID");
     if (rec.has_option("INERTIA"))
-      ctx.warning(rec, row.line("PID"), "", fmt::format("part {}: the _INERTIA cards are read but not simulated (mass and inertia come from the elements)", ctx.m.parts.back().id));
+      ctx.ignored(rec, row.line("PID"), "", fmt::format("part {}: the _INERTIA cards are read but not simulated (mass and inertia come from the elements)", ctx.m.parts.back().id));
     if (rec.has_option("CONTACT"))
-      ctx.warning(rec, row.line("PID"), "", fmt::format("part {}: the _CONTACT card is read but not simulated", ctx.m.parts.back().id));
+      ctx.ignored(rec, row.line("PID"), "", fmt::format("part {}: the _CONTACT card is read but not simulated", ctx.m.parts.back().id));
     const bool thermal_only = mid == 0 && ctx.m.parts.back().tmid != 0;
     if (thermal_only)
-      ctx.warning(rec, line, "MID", fmt::format("part {}: MID = 0 with a thermal material TMID = {}: thermal-only parts are not simulated",
+      ctx.ignored(rec, line, "MID", fmt::format("part {}: MID = 0 with a thermal material TMID = {}: thermal-only parts are not simulated",
                                                ctx.m.parts.back().id, ctx.m.parts.back().tmid));
     ctx.later([&ctx, &rec, dense, secid, mid, eosid, hgid, line, thermal_only] {
       Part& p_ = ctx.m.parts[dense];

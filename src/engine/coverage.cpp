@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#include "engine/coverage.hpp"
+
+#include <fmt/format.h>
+
+#include "model/builder.hpp"
+#include "model/model.hpp"
+
+namespace pontoon::engine {
+namespace {
+
+const char* contact_keyword(model::ContactKind k) {
+  switch (k) {
+    case model::ContactKind::AutomaticNodesToSurface: return "*CONTACT_AUTOMATIC_NODES_TO_SURFACE";
+    case model::ContactKind::AutomaticSurfaceToSurface: return "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE";
+    case model::ContactKind::TiedNodesToSurface: return "*CONTACT_TIED_NODES_TO_SURFACE";
+    case model::ContactKind::TiedShellEdgeToSurface: return "*CONTACT_TIED_SHELL_EDGE_TO_SURFACE";
+  }
+  return "*CONTACT";
+}
+
+std::string part_reason(const model::Model& m, const model::Part& p) {
+  const char* mat = p.material >= 0 ? model::material_keyword(m.materials[p.material].kind) : nullptr;
+  switch (p.element_kind) {
+    case 2:
+      return fmt::format("part {}: deformable shell elements{} are not simulated (only *MAT_RIGID shells are): "
+                         "their nodes would get no mass and no force",
+                         p.id, mat ? fmt::format(" ({}{})", p.composite ? "*PART_COMPOSITE, " : "", mat) : std::string());
+    case 1:
+      return fmt::format("part {}: its solid elements are not simulated{}", p.id,
+                         mat ? fmt::format(" with {}", mat) : std::string(" (the part has no simulated material)"));
+    case 3:
+      return fmt::format("part {}: its SPH particles are not simulated", p.id);
+  }
+  return fmt::format("part {}: its elements are not simulated", p.id);
+}
+
+}  // namespace
+
+void report_unsimulated(const model::Model& m, const state::StageRegistry& registry, Diagnostics& diag) {
+  state::Claims c;
+  c.part.assign(m.parts.size(), 0);
+  c.contact.assign(m.contacts.size(), 0);
+  for (const auto& f : registry.factories()) f->claim(m, c);
+  for (std::size_t i = 0; i < m.parts.size(); ++i) {
+    const model::Part& p = m.parts[i];
+    if (p.element_kind == 0 || c.part[i]) continue;
+    // A part whose material is itself not simulated (or undefined) has been reported where the
+    // material is referenced; say it once more here only for a simulated material.
+    if (p.material < 0) continue;
+    diag.ignored(p.loc, p.composite ? "*PART_COMPOSITE" : "*PART", "MID", part_reason(m, p));
+  }
+  for (std::size_t i = 0; i < m.contacts.size(); ++i) {
+    if (c.contact[i]) continue;
+    const model::Contact& k = m.contacts[i];
+    const std::string who = k.id ? fmt::format("contact {}", k.id) : fmt::format("contact #{}", i + 1);
+    diag.ignored(k.loc, contact_keyword(k.kind), "",
+                 fmt::format("{} is not simulated: only *CONTACT_AUTOMATIC_NODES_TO_SURFACE with SPH particles on "
+                             "the SURFA side against structure segments is (docs/contact.md)",
+                             who));
+  }
+}
+
+}  // namespace pontoon::engine

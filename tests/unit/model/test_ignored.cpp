@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// @brief Ignored inputs: options, field values and keywords that are read but not simulated are
+/// reported as Diagnostic::ignored (docs/input-format.md, "Ignored inputs").
+#include <gtest/gtest.h>
+
+#include "test_helpers.hpp"
+
+namespace pontoon::test {
+namespace {
+
+std::size_t ignored_with(const Built& b, const std::string& field) {
+  std::size_t n = 0;
+  for (const auto& d : b.diag.items())
+    if (d.ignored && d.field == field) ++n;
+  return n;
+}
+
+std::string sph_deck(const std::string& section_line, const std::string& control = "") {
+  return std::string(kTermination) + control + "*SECTION_SPH" + section_line + R"(
+*MAT_NULL
+1,1000.0
+*EOS_GRUNEISEN
+1,1480.0
+*PART
+water
+1,1,1,1
+*NODE
+1,0.0,0.0,0.0
+2,0.01,0.0,0.0
+*ELEMENT_SPH
+1,1,1.0e-3
+2,1,1.0e-3
+)";
+}
+
+TEST(ModelIgnored, FieldValueOutsideSimulatedListIsIgnoredInput) {
+  auto b = build(sph_deck("\n1,1.2,0.2,2.0,0.0,1e20,0.0,2"));
+  ASSERT_FALSE(b.diag.has_errors()) << b.messages();
+  EXPECT_EQ(ignored_with(b, "SPHKERN"), 1u) << b.messages();
+  const Diagnostic* d = b.find("SPHKERN = 2 is read but not simulated");
+  ASSERT_NE(d, nullptr) << b.messages();
+  EXPECT_TRUE(d->ignored);
+  EXPECT_EQ(d->severity, Severity::Warning);
+  EXPECT_EQ(d->keyword, "*SECTION_SPH");
+  EXPECT_EQ(d->loc.line, 4);  // the card's line
+  EXPECT_EQ(b.diag.ignored_count(), 1u);
+}
+
+TEST(ModelIgnored, SimulatedValuesAndDefaultsAreNotReported) {
+  for (const char* card : {"\n1,1.2,0.2,2.0,0.0,1e20,0.0,1", "\n1,1.2,0.2,2.0,0.0,1e20,0.0,0", "\n1"}) {
+    auto b = build(sph_deck(card));
+    ASSERT_FALSE(b.diag.has_errors()) << b.messages();
+    EXPECT_EQ(b.diag.ignored_count(), 0u) << card << "\n" << b.messages();
+  }
+}
+
+TEST(ModelIgnored, IgnoredFieldReportedOnlyAwayFromItsDefault) {
+  // NCBS is support="ignored" with default 1: writing the default is not an ignored input.
+  auto same = build(sph_deck("\n1", "*CONTROL_SPH\n1,0,1e20,3\n"));
+  ASSERT_FALSE(same.diag.has_errors()) << same.messages();
+  EXPECT_EQ(same.diag.ignored_count(), 0u) << same.messages();
+  auto other = build(sph_deck("\n1", "*CONTROL_SPH\n5,0,1e20,3\n"));
+  ASSERT_FALSE(other.diag.has_errors()) << other.messages();
+  EXPECT_EQ(ignored_with(other, "NCBS"), 1u) << other.messages();
+  EXPECT_NE(other.find("NCBS = 5 is read but not simulated (the default 1 is used)"), nullptr) << other.messages();
+}
+
+TEST(ModelIgnored, IgnoredOptionIsReported) {
+  auto b = build(sph_deck("_ELLIPSE\n1\n1.0,1.0,1.0"));
+  ASSERT_FALSE(b.diag.has_errors()) << b.messages();
+  EXPECT_NE(b.find("option _ELLIPSE is read but not simulated"), nullptr) << b.messages();
+  EXPECT_EQ(b.diag.ignored_count(), 1u) << b.messages();
+}
+
+TEST(ModelIgnored, ParsedKeywordWithABinderIsStillIgnoredInput) {
+  // *CONTROL_SHELL has a binder (its values are kept) but is marked parsed: no stage reads it.
+  auto b = build(std::string(kTermination) + "*CONTROL_SHELL\n20.0,1\n");
+  ASSERT_FALSE(b.diag.has_errors()) << b.messages();
+  const Diagnostic* d = b.find("*CONTROL_SHELL is read but not simulated");
+  ASSERT_NE(d, nullptr) << b.messages();
+  EXPECT_TRUE(d->ignored);
+}
+
+TEST(ModelIgnored, PlainWarningsAreNotIgnoredInputs) {
+  // TSSFAC > 1 is acted on (with a warning about stability), not ignored.
+  auto b = build(std::string(kTermination) + "*CONTROL_TIMESTEP\n0.0,1.2\n");
+  ASSERT_FALSE(b.diag.has_errors()) << b.messages();
+  EXPECT_GE(b.diag.warning_count(), 1u) << b.messages();
+  EXPECT_EQ(b.diag.ignored_count(), 0u) << b.messages();
+}
+
+TEST(ModelIgnored, StrictMakesIgnoredInputsErrors) {
+  auto b = build(sph_deck("\n1,1.2,0.2,2.0,0.0,1e20,0.0,3"));
+  ASSERT_EQ(b.diag.ignored_count(), 1u) << b.messages();
+  b.diag.promote_warnings();
+  EXPECT_TRUE(b.diag.has_errors());
+  EXPECT_EQ(b.diag.ignored_count(), 0u);
+}
+
+}  // namespace
+}  // namespace pontoon::test
