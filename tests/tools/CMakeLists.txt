@@ -33,3 +33,25 @@ set_tests_properties(tools.wedge_snapshots PROPERTIES
   LABELS tools
   TIMEOUT 240
   ENVIRONMENT "${_snap_env}")
+
+# stress_sweep: the classifier on synthetic outputs and a stand-in solver, and one tiny real
+# dam break through the classifier when the solver is built
+add_test(NAME tools.stress_sweep
+         COMMAND ${PONTOON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_stress_sweep.py)
+set_tests_properties(tools.stress_sweep PROPERTIES
+  LABELS tools
+  TIMEOUT 120
+  ENVIRONMENT "${_snap_env}")
+
+# the quick stability sweep (five short real runs, about 15 s on one core; label stress):
+# exit 3 when a case FAILs (docs/tools.md, docs/validation.md "Stability sweep")
+if(TARGET pontoon)
+  add_test(NAME stress.sweep_quick
+           COMMAND ${PONTOON_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/stress_sweep --quick
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/stress-quick --pontoon $<TARGET_FILE:pontoon>
+                   --timeout 100)
+  set_tests_properties(stress.sweep_quick PROPERTIES
+    LABELS stress
+    TIMEOUT 150
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
