@@ -24,7 +24,30 @@ void Diagnostics::warning(SourceLoc loc, std::string keyword, std::string field,
   add(Diagnostic{Severity::Warning, std::move(loc), std::move(keyword), std::move(field), std::move(message)});
 }
 
+namespace {
+
+/// Control characters from a deck (BEL, ESC, NUL...) are shown as \xNN, never sent raw to a
+/// terminal or a log. Tabs and line breaks of multi-line messages are kept.
+void escape_controls(std::string& s) {
+  bool any = false;
+  for (unsigned char c : s) any = any || ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f);
+  if (!any) return;
+  std::string out;
+  out.reserve(s.size() + 8);
+  for (unsigned char c : s) {
+    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) out += fmt::format("\\x{:02x}", c);
+    else out += static_cast<char>(c);
+  }
+  s = std::move(out);
+}
+
+}  // namespace
+
 void Diagnostics::add(Diagnostic d) {
+  escape_controls(d.loc.file);
+  escape_controls(d.keyword);
+  escape_controls(d.field);
+  escape_controls(d.message);
   if (d.severity == Severity::Error) ++n_errors_;
   items_.push_back(std::move(d));
 }

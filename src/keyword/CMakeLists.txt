@@ -4,6 +4,7 @@ add_library(pontoon_keyword STATIC
   predicate.cpp
   expression.cpp
   lexer.cpp
+  limits.cpp
   record.cpp
   reader.cpp
   writer.cpp

@@ -52,7 +52,7 @@ NumStatus parse_real(std::string_view s, double& out);
 /// `5.5` gives NumStatus::Fraction.
 NumStatus parse_int(std::string_view s, std::int64_t& out);
 
-/// Walks the lines of a text buffer: `\n` or `\r\n` endings, 1-based numbers.
+/// Walks the lines of a text buffer: `\n`, `\r\n` or `\r` (old Mac) endings, 1-based numbers.
 class LineCursor {
  public:
   explicit LineCursor(std::string_view text) : text_(text) {}
@@ -61,10 +61,21 @@ class LineCursor {
     if (pos_ >= text_.size()) return false;
     const char* base = text_.data() + pos_;
     std::size_t rest = text_.size() - pos_;
-    const void* nl = std::memchr(base, '\n', rest);
-    std::size_t len = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - base) : rest;
-    pos_ += len + (nl ? 1 : 0);
-    if (len > 0 && base[len - 1] == '\r') --len;
+    // The next LF is remembered: a CR-only file must not be scanned to its end for every line.
+    if (nl_ == kUnknown || nl_ < pos_) {
+      const void* f = std::memchr(base, '\n', rest);
+      nl_ = f ? pos_ + static_cast<std::size_t>(static_cast<const char*>(f) - base) : text_.size();
+    }
+    const bool nl = nl_ < text_.size();
+    std::size_t len = nl_ - pos_;
+    std::size_t eol = nl ? 1 : 0;
+    // A CR ends the line too: before the LF (CRLF) or alone (CR-only files).
+    if (const void* cr = std::memchr(base, '\r', len)) {
+      const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(cr) - base);
+      eol = at + 1 == len && nl ? 2 : 1;
+      len = at;
+    }
+    pos_ += len + eol;
     line = std::string_view(base, len);
     number = ++line_;
     return true;
@@ -73,6 +84,8 @@ class LineCursor {
  private:
   std::string_view text_;
   std::size_t pos_ = 0;
+  static constexpr std::size_t kUnknown = static_cast<std::size_t>(-1);
+  std::size_t nl_ = kUnknown;  ///< position of the next LF at or after pos_ (text size: none)
   std::uint32_t line_ = 0;
 };
 

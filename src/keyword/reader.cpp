@@ -6,9 +6,12 @@
 /// The only keywords known by name here are the reader directives *KEYWORD, *TITLE,
 /// *INCLUDE*, *PARAMETER*, *COMMENT and *END; every other layout comes from the registry.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fmt/format.h>
 #include <unordered_map>
 
@@ -20,6 +23,7 @@
 #include "keyword/deck.hpp"
 #include "keyword/expression.hpp"
 #include "keyword/lexer.hpp"
+#include "keyword/limits.hpp"
 #include "keyword/predicate.hpp"
 #include "keyword/writer.hpp"
 
@@ -75,7 +79,7 @@ class FileText {
   std::string buf_;
 };
 
-bool read_whole_file(const std::string& path, std::string& out);
+bool read_whole_fd(int fd, std::string& out);
 
 /// Ask for transparent huge pages on a large, not yet touched buffer: a million-row table
 /// otherwise spends much of its time in page faults. A hint only; errors are ignored.
@@ -93,43 +97,65 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
 }
 
 bool FileText::open(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO swapped in after the type check must not block the reader.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return false;
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return false;
+  }
+  if (st.st_size > 0) {
     size_ = static_cast<std::size_t>(st.st_size);
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    ::close(fd);
     if (p != MAP_FAILED) {
+      ::close(fd);
       ::madvise(p, size_, MADV_SEQUENTIAL);
       map_ = p;
       return true;
     }
     size_ = 0;
-    return read_whole_file(path, buf_);
   }
+  bool ok = read_whole_fd(fd, buf_);
   ::close(fd);
-  return read_whole_file(path, buf_);
-}
-
-bool read_whole_file(const std::string& path, std::string& out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  std::error_code ec;
-  auto size = fs::file_size(path, ec);
-  if (!ec) out.resize(static_cast<std::size_t>(size));
-  std::size_t got = ec ? 0 : std::fread(out.data(), 1, out.size(), f);
-  if (ec || got != out.size()) {
-    // Size unknown or changed: read in chunks.
-    out.resize(got);
-    char buf[1 << 16];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
-  }
-  bool ok = !std::ferror(f);
-  std::fclose(f);
   return ok;
 }
+
+bool read_whole_fd(int fd, std::string& out) {
+  out.clear();
+  char buf[1 << 16];
+  while (true) {
+    ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n == 0) return true;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+/// What a path is, for messages: "" for a regular file, else why it cannot be read as a deck.
+std::string not_a_deck_file(const std::string& path, struct stat* out = nullptr) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return "does not exist";
+    return std::strerror(errno);
+  }
+  if (out) *out = st;
+  if (S_ISREG(st.st_mode)) return {};
+  if (S_ISDIR(st.st_mode)) return "is a directory";
+  if (S_ISFIFO(st.st_mode)) return "is not a regular file (a FIFO)";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is not a regular file (a device)";
+  if (S_ISSOCK(st.st_mode)) return "is not a regular file (a socket)";
+  return "is not a regular file";
+}
+
+/// Identity of a file (device, inode): hard links and different spellings of a path compare equal.
+using FileId = std::pair<std::uint64_t, std::uint64_t>;
+struct FileIdHash {
+  std::size_t operator()(const FileId& f) const { return std::hash<std::uint64_t>()(f.first * 1000003u ^ f.second); }
+};
 
 std::string join_path(const std::string& dir, const std::string& name) {
   if (dir.empty()) return fs::path(name).lexically_normal().string();
@@ -137,11 +163,6 @@ std::string join_path(const std::string& dir, const std::string& name) {
 }
 
 std::string dir_of(const std::string& path) { return fs::path(path).parent_path().string(); }
-
-bool is_regular_file(const std::string& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec);
-}
 
 const char* type_word(FieldType t) {
   switch (t) {
@@ -223,11 +244,17 @@ class Reader {
   void read_master(const std::string& path, const std::string* text) {
     FileText file;
     std::string_view view;
+    struct stat st {};
+    const std::string why = not_a_deck_file(path, &st);
     if (text) {
       view = *text;
     } else {
+      if (!why.empty()) {
+        diag_.error({path, 0}, "", "", fmt::format("the deck file {}", why));
+        return;
+      }
       if (!file.open(path)) {
-        diag_.error({path, 0}, "", "", "cannot open the deck file");
+        diag_.error({path, 0}, "", "", fmt::format("cannot read the deck file: {}", std::strerror(errno)));
         return;
       }
       view = file.view();
@@ -238,8 +265,7 @@ class Reader {
     ctx.path = path;
     ctx.dir = master_dir_;
     ctx.master = true;
-    std::error_code ec;
-    if (is_regular_file(path)) stack_.push_back(fs::weakly_canonical(path, ec).string());
+    if (why.empty()) stack_.push_back({static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)});
     scopes_.emplace_back();
     read_text(view, ctx);
   }
@@ -455,71 +481,100 @@ class Reader {
       // *INCLUDE_PATH_RELATIVE: from the directory of the file holding the keyword.
       const std::string& base = blk.name == "INCLUDE_PATH" ? master_dir_ : ctx.dir;
       for (auto& [p, line] : names) {
+        std::replace(p.begin(), p.end(), '\\', '/');
         fs::path pp(p);
         include_paths_.push_back(pp.is_absolute() ? p : join_path(base, p));
       }
       return;
     }
     if (names.empty()) {
-      diag_.error(loc(ctx, blk.line), blk.written, "FILENAME", "*INCLUDE without a file name");
+      // LS-DYNA reads an *INCLUDE whose file-name lines are all comments as an empty include.
+      diag_.warning(loc(ctx, blk.line), blk.written, "FILENAME", "no file name (every line is blank or a comment): nothing is included");
       return;
     }
-    for (auto& [name, line] : names) {
-      std::vector<std::string> tried;
-      std::string found;
-      if (fs::path(name).is_absolute()) {
-        tried.push_back(name);
-      } else {
-        tried.push_back(join_path(ctx.dir, name));
-        for (const auto& d : include_paths_) tried.push_back(join_path(d, name));
-        tried.push_back(join_path(master_dir_, name));
-      }
-      for (const auto& t : tried) {
-        if (is_regular_file(t)) {
-          found = t;
-          break;
-        }
-      }
-      if (found.empty()) {
-        std::string where;
-        std::vector<std::string> uniq;
-        for (const auto& t : tried)
-          if (std::find(uniq.begin(), uniq.end(), t) == uniq.end()) uniq.push_back(t);
-        for (const auto& t : uniq) { if (!where.empty()) where += ", "; where += t; }
-        diag_.error(loc(ctx, line), blk.written, "FILENAME",
-                    fmt::format("include file '{}' not found (looked for {})", name, where));
-        continue;
-      }
-      std::error_code ec;
-      std::string canon = fs::weakly_canonical(found, ec).string();
-      if (std::find(stack_.begin(), stack_.end(), canon) != stack_.end()) {
-        diag_.error(loc(ctx, line), blk.written, "FILENAME",
-                    fmt::format("include file '{}' includes itself (include cycle)", name));
-        continue;
-      }
-      if (ctx.depth + 1 > kMaxIncludeDepth) {
-        diag_.error(loc(ctx, line), blk.written, "FILENAME",
-                    fmt::format("includes nested deeper than {} levels", kMaxIncludeDepth));
-        continue;
-      }
-      FileText text;
-      if (!text.open(found)) {
-        diag_.error(loc(ctx, line), blk.written, "FILENAME", fmt::format("cannot read include file '{}'", found));
-        continue;
-      }
-      FileCtx sub;
-      sub.index = file_index(found);
-      sub.path = found;
-      sub.dir = dir_of(found);
-      sub.format = blk.suffix ? blk.format : deck_format_;
-      sub.master = false;
-      sub.depth = ctx.depth + 1;
-      stack_.push_back(canon);
-      scopes_.emplace_back();
-      read_text(text.view(), sub);
-      scopes_.pop_back();
-      stack_.pop_back();
+    for (auto& [name, line] : names) read_include(blk, ctx, name, line, nullptr);
+  }
+
+  /// Find, check and read one include file. `after` (may be null) runs over the records the
+  /// file added (*INCLUDE_TRANSFORM).
+  void read_include(const Block& blk, const FileCtx& ctx, std::string name, std::uint32_t line,
+                    const std::function<void(std::size_t first_record)>& after) {
+    // Windows separators: LS-DYNA decks written on Windows use `sub\part.k`.
+    std::replace(name.begin(), name.end(), '\\', '/');
+    std::vector<std::string> tried;
+    if (fs::path(name).is_absolute()) {
+      tried.push_back(name);
+    } else {
+      tried.push_back(join_path(ctx.dir, name));
+      for (const auto& d : include_paths_) tried.push_back(join_path(d, name));
+      tried.push_back(join_path(master_dir_, name));
     }
+    std::string found, odd, odd_why;
+    struct stat st {};
+    for (const auto& t : tried) {
+      struct stat ts {};
+      std::string why = not_a_deck_file(t, &ts);
+      if (why.empty()) {
+        found = t;
+        st = ts;
+        break;
+      }
+      if (odd.empty() && why != "does not exist") odd = t, odd_why = why;
+    }
+    if (found.empty()) {
+      if (!odd.empty()) {
+        diag_.error(loc(ctx, line), blk.written, "FILENAME", fmt::format("include file '{}' ({}) {}", name, odd, odd_why));
+        return;
+      }
+      std::string where;
+      std::vector<std::string> uniq;
+      for (const auto& t : tried)
+        if (std::find(uniq.begin(), uniq.end(), t) == uniq.end()) uniq.push_back(t);
+      for (const auto& t : uniq) { if (!where.empty()) where += ", "; where += t; }
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("include file '{}' not found (looked for {})", name, where));
+      return;
+    }
+    const FileId id{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+    if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("include file '{}' includes itself (include cycle)", name));
+      return;
+    }
+    if (ctx.depth + 1 > kMaxIncludeDepth) {
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("includes nested deeper than {} levels", kMaxIncludeDepth));
+      return;
+    }
+    const std::uint64_t reads = ++reads_[id];
+    if (reads > max_include_reads()) {
+      if (reads == max_include_reads() + 1)
+        diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                    fmt::format("include file '{}' is read more than {} times in this deck (set PONTOON_MAX_INCLUDE_READS "
+                                "to change the limit); further reads are skipped",
+                                name, max_include_reads()));
+      return;
+    }
+    FileText text;
+    if (!text.open(found)) {
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("cannot read include file '{}': {}", found, std::strerror(errno)));
+      return;
+    }
+    FileCtx sub;
+    sub.index = file_index(found);
+    sub.path = found;
+    sub.dir = dir_of(found);
+    sub.format = blk.suffix ? blk.format : deck_format_;
+    sub.master = false;
+    sub.depth = ctx.depth + 1;
+    const std::size_t first = deck_.records.size();
+    stack_.push_back(id);
+    scopes_.emplace_back();
+    read_text(text.view(), sub);
+    scopes_.pop_back();
+    stack_.pop_back();
+    if (after) after(first);
   }
 
   // ---------------------------------------------------------------- parameters
@@ -1043,7 +1098,8 @@ class Reader {
   Format deck_format_ = Format::Fixed;
   std::string master_dir_;
   std::vector<std::string> include_paths_;
-  std::vector<std::string> stack_;
+  std::vector<FileId> stack_;                                  ///< files being read (include chain)
+  std::unordered_map<FileId, std::uint64_t, FileIdHash> reads_;  ///< include reads per file
   std::unordered_map<std::string, std::uint32_t> file_ids_;
   std::unordered_map<std::string, Parameter> global_;
   std::unordered_map<std::string, std::string> spelling_;

@@ -29,7 +29,7 @@ class IdMap {
   /// Returns false if the ID already exists.
   bool insert(Id id, Index dense) {
     if (in_run(id)) return false;
-    if (map_.empty() && (run_.empty() || id == run_base_ + static_cast<Id>(run_.size()))) {
+    if (map_.empty() && (run_.empty() || offset(id) == run_.size())) {
       if (run_.empty()) run_base_ = id;
       run_.push_back(dense);
       return true;
@@ -37,7 +37,7 @@ class IdMap {
     return map_.emplace(id, dense).second;
   }
   Index find(Id id) const {
-    if (in_run(id)) return run_[static_cast<std::size_t>(id - run_base_)];
+    if (in_run(id)) return run_[static_cast<std::size_t>(offset(id))];
     if (map_.empty()) return kInvalidIndex;
     auto it = map_.find(id);
     return it == map_.end() ? kInvalidIndex : it->second;
@@ -47,7 +47,10 @@ class IdMap {
   void reserve(std::size_t n) { run_.reserve(n); }
 
  private:
-  bool in_run(Id id) const { return !run_.empty() && id >= run_base_ && id - run_base_ < static_cast<Id>(run_.size()); }
+  /// Offset of `id` from run_base_ in unsigned arithmetic (IDs below the base wrap to large
+  /// offsets): no overflow for IDs near the ends of the 64-bit range.
+  std::uint64_t offset(Id id) const { return static_cast<std::uint64_t>(id) - static_cast<std::uint64_t>(run_base_); }
+  bool in_run(Id id) const { return !run_.empty() && offset(id) < run_.size(); }
   std::unordered_map<Id, Index> map_;
   Id run_base_ = 0;
   std::vector<Index> run_;  ///< dense index of IDs run_base_, run_base_ + 1, ...

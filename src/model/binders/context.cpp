@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "keyword/limits.hpp"
 #include "model/binders/binder.hpp"
 
 namespace pontoon::model::detail {
@@ -253,7 +255,8 @@ Id BuildContext::next_generated_id() {
     Id hi = 0;
     for (const auto* ids : {&m.nodes.id, &m.solids.id, &m.shells.id, &m.sph.id})
       for (Id id : *ids) hi = std::max(hi, id);
-    generated_next = hi + 1;
+    // No ID is free after the largest one: generators check the room left (generated_room()).
+    generated_next = hi == std::numeric_limits<Id>::max() ? hi : hi + 1;
   }
   return generated_next;
 }
@@ -264,12 +267,13 @@ void BuildContext::build_node_lookup() {
   node_table_.clear();
   if (ids.empty()) return;
   auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
-  const Id span = *hi - *lo + 1;
-  if (span <= 0 || span > static_cast<Id>(4 * ids.size() + 1024)) return;
+  // Span in unsigned arithmetic: IDs near the ends of the 64-bit range must not overflow.
+  const std::uint64_t span = keyword::id_span(*lo, *hi);
+  if (span >= 4 * static_cast<std::uint64_t>(ids.size()) + 1024) return;
   node_lo_ = *lo;
-  node_table_.assign(static_cast<std::size_t>(span), kInvalidIndex);
+  node_table_.assign(static_cast<std::size_t>(span + 1), kInvalidIndex);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    Index& slot = node_table_[static_cast<std::size_t>(ids[i] - node_lo_)];
+    Index& slot = node_table_[static_cast<std::size_t>(keyword::id_span(node_lo_, ids[i]))];
     if (slot == kInvalidIndex) slot = static_cast<Index>(i);  // first definition wins (as IdMap)
   }
   node_table_ok_ = true;
@@ -277,8 +281,9 @@ void BuildContext::build_node_lookup() {
 
 Index BuildContext::node(Id id) const {
   if (node_table_ok_) {
-    const Id k = id - node_lo_;
-    if (k < 0 || k >= static_cast<Id>(node_table_.size())) return kInvalidIndex;
+    // Unsigned: an ID below node_lo_ wraps to a large offset and falls outside the table.
+    const std::uint64_t k = keyword::id_span(node_lo_, id);
+    if (k >= node_table_.size()) return kInvalidIndex;
     return node_table_[static_cast<std::size_t>(k)];
   }
   return m.nodes.index.find(id);

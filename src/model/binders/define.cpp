@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <limits>
 
+#include "keyword/limits.hpp"
 #include "model/binders/common.hpp"
 
 namespace pontoon::model::detail {
@@ -150,8 +152,11 @@ void bind_define_sph_mesh_box(BuildContext& ctx, const Record& rec) {
     }
     if (!ok) return;
     const double total = static_cast<double>(n[0]) * static_cast<double>(n[1]) * static_cast<double>(n[2]);
-    if (total > 1e8) {
-      ctx.error(rec, l2, "NX", fmt::format("NX x NY x NZ = {:.0f} particles is too many (at most 100000000)", total));
+    const std::uint64_t limit = keyword::max_generated_items();
+    if (total > static_cast<double>(limit)) {
+      ctx.error(rec, l2, "NX",
+                fmt::format("NX x NY x NZ = {:.0f} particles is more than the limit of {} generated items "
+                            "(set PONTOON_MAX_ITEMS to change it)", total, limit));
       return;
     }
     const Index part = ctx.ref(Space::Part, ipid, rec, l2, "IPID", "", false);
@@ -181,9 +186,15 @@ void bind_define_sph_mesh_box(BuildContext& ctx, const Record& rec) {
     p.part.reserve(p.part.size() + count);
     p.mass.reserve(p.mass.size() + count);
     Id id = ctx.next_generated_id();
+    if (count - 1 > keyword::id_span(id, std::numeric_limits<Id>::max())) {
+      ctx.error(rec, l2, "IPID",
+                fmt::format("the {} generated particles need IDs from {} on, past the largest ID {}: "
+                            "lower the node and element IDs of the deck", count, id, std::numeric_limits<Id>::max()));
+      return;
+    }
     for (std::int64_t k = 0; k < n[2]; ++k)
       for (std::int64_t j = 0; j < n[1]; ++j)
-        for (std::int64_t i = 0; i < n[0]; ++i, ++id) {
+        for (std::int64_t i = 0; i < n[0]; ++i, id = id == std::numeric_limits<Id>::max() ? id : id + 1) {
           const Index dn = static_cast<Index>(nodes.id.size());
           if (!ctx.define(Space::Node, nodes.index, id, dn, rec, l2, "IPID")) continue;
           nodes.id.push_back(id);

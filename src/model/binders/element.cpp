@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "keyword/limits.hpp"
 #include "model/binders/binder.hpp"
 
 namespace pontoon::model::detail {
@@ -225,11 +226,17 @@ void bind_element_sph(BuildContext& ctx, const Record& rec) {
       nend = 0;
     }
     if (nend == 0) nend = nid;
-    if (nend - nid > 100000000) {
-      ctx.error(rec, card.line, "NEND", fmt::format("particle {}: NEND = {} generates too many particles", nid, nend));
+    // Unsigned span: NID..NEND may reach the ends of the 64-bit range without overflow.
+    const std::uint64_t span = keyword::id_span(nid, nend);
+    if (span >= keyword::max_generated_items()) {
+      ctx.error(rec, card.line, "NEND",
+                fmt::format("particle {}: NID..NEND = {}..{} generates {} particles, more than the limit of {} "
+                            "generated items (set PONTOON_MAX_ITEMS to change it)",
+                            nid, nid, nend, span + 1, keyword::max_generated_items()));
       continue;
     }
-    for (Id id = nid; id <= nend; ++id) {
+    for (std::uint64_t k = 0; k <= span; ++k) {
+      const Id id = static_cast<Id>(static_cast<std::uint64_t>(nid) + k);
       if (!ctx.define(Space::Sph, p.index, id, static_cast<Index>(p.id.size()), rec, card.line, "NID")) continue;
       p.id.push_back(id);
       p.node.push_back(id);  // raw node ID until the second pass

@@ -8,6 +8,7 @@
 #include <memory>
 #include <set>
 
+#include "keyword/limits.hpp"
 #include "model/binders/common.hpp"
 
 namespace pontoon::model::detail {
@@ -78,12 +79,16 @@ std::vector<Id> expand_ranges(BuildContext& ctx, const Record& rec, const std::v
       continue;
     }
     const auto& ids = all_ids();
-    if (static_cast<std::size_t>(e - b) > ids.size()) {
+    // Unsigned span and counter: a range may reach the ends of the 64-bit range.
+    const std::uint64_t span = keyword::id_span(b, e);
+    if (span >= ids.size()) {
       for (Id id : ids)
         if (id >= b && id <= e) out.push_back(id);
     } else {
-      for (Id id = b; id <= e; ++id)
+      for (std::uint64_t j = 0; j <= span; ++j) {
+        const Id id = static_cast<Id>(static_cast<std::uint64_t>(b) + j);
         if (exists(id)) out.push_back(id);
+      }
     }
   }
   if (m.size() % 2 == 1)

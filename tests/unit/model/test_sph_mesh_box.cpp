@@ -178,7 +178,7 @@ TEST(SphMeshBox, BadInput) {
       {"       0.0       0.0       0.0       1.0       1.0       1.0\n         0         1         1         1\n",
        "IPID", "IPID", 18},
       {"       0.0       0.0       0.0       1.0       1.0       1.0\n         7     10000     10000     10000\n",
-       "too many", "NX", 18},
+       "more than the limit of", "NX", 18},
   };
   for (const Case& c : cases) {
     auto b = build(deck(std::string("*DEFINE_SPH_MESH_BOX\n") + c.text));
