@@ -6,6 +6,7 @@ add_executable(test_keyword
   test_reader.cpp
   test_writer.cpp
   test_builtin.cpp
+  test_files.cpp
 )
 target_link_libraries(test_keyword PRIVATE pontoon_keyword GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_keyword PRIVATE PONTOON_KEYWORD_DIR="${PONTOON_KEYWORD_DIR}")
