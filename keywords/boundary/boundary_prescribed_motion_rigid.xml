@@ -1,12 +1,11 @@
 <keyword name="*BOUNDARY_PRESCRIBED_MOTION_RIGID" support="simulated">
-  <doc>Imposed velocity (VAD 0), acceleration (1) or displacement (2) from curve LCID on rigid parts. DOF 1-3 translations, 4 along vector VID, 5-7 rotations, 8 rotation about VID. DEATH blank or 0 means 1e28. The second line exists only for relative-displacement or node-to-node motion.</doc>
-  <option name="ID">
-    <card name="id">
+  <doc>Imposed velocity (VAD 0), acceleration (1) or displacement (2) from curve LCID on rigid parts. DOF 1-3 translations, 4 along vector VID, 5-7 rotations, 8 rotation about VID. DEATH blank or 0 means 1e28. With the ID option every motion starts with its own ID card (LS-DYNA reads one before each entry). The second line exists only for relative-displacement or node-to-node motion.</doc>
+  <option name="ID"/>
+  <repeat name="motions">
+    <card name="id" when="OPTION(ID)">
       <field name="ID" type="int" width="10"/>
       <field name="HEADING" type="string" width="70"/>
     </card>
-  </option>
-  <repeat name="motions">
     <card name="1">
       <field name="PID" type="int" width="10" required="true"/>
       <field name="DOF" type="int" width="10" default="0"/>

@@ -1,12 +1,11 @@
 <keyword name="*BOUNDARY_PRESCRIBED_MOTION_SET" support="simulated">
-  <doc>Imposed velocity (VAD 0), acceleration (1) or displacement (2) from curve LCID on node sets. DOF 1-3 translations, 4 along vector VID (-4: and no motion normal to it), 5-7 rotations, 8 rotation about VID. Simulated for nodes: DOF 1-3 and +-4 with VAD 0-2; DOF 5-8 (nodes carry translations only), 9-11, 12 and VAD 3/4 (rigid bodies only) are errors. DEATH blank or 0 means 1e28. The second line exists only for relative-displacement or node-to-node motion.</doc>
-  <option name="ID">
-    <card name="id">
+  <doc>Imposed velocity (VAD 0), acceleration (1) or displacement (2) from curve LCID on node sets. DOF 1-3 translations, 4 along vector VID (-4: and no motion normal to it), 5-7 rotations, 8 rotation about VID. Simulated for nodes: DOF 1-3 and +-4 with VAD 0-2; DOF 5-8 (nodes carry translations only), 9-11, 12 and VAD 3/4 (rigid bodies only) are errors. DEATH blank or 0 means 1e28. With the ID option every motion starts with its own ID card (LS-DYNA reads one before each entry). The second line exists only for relative-displacement or node-to-node motion.</doc>
+  <option name="ID"/>
+  <repeat name="motions">
+    <card name="id" when="OPTION(ID)">
       <field name="ID" type="int" width="10"/>
       <field name="HEADING" type="string" width="70"/>
     </card>
-  </option>
-  <repeat name="motions">
     <card name="1">
       <field name="NSID" type="int" width="10" required="true"/>
       <field name="DOF" type="int" width="10" default="0"/>

@@ -391,7 +391,12 @@ class Reader {
       expressions(blk, ctx, n == "PARAMETER_EXPRESSION_LOCAL");
       return true;
     }
-    if (n.rfind("PARAMETER_", 0) == 0) {  // *PARAMETER_DUPLICATION etc.: kept, no effect
+    if (n == "PARAMETER_DUPLICATION") {
+      directive(blk, ctx);
+      duplication(blk, ctx);
+      return true;
+    }
+    if (n.rfind("PARAMETER_", 0) == 0) {  // other *PARAMETER_ variants: kept, no effect
       directive(blk, ctx);
       return true;
     }
@@ -588,8 +593,51 @@ class Reader {
     return g == global_.end() ? nullptr : &g->second;
   }
 
-  void define_parameter(const std::string& name, Parameter p, bool local) {
+  /// *PARAMETER_DUPLICATION DFLAG (LS-DYNA): 1 warn and keep the first definition (the
+  /// default), 2 warn and take the new one, 3 error (the first is kept), 4 take the new one
+  /// silently, 5 keep the first silently. It applies to definitions after it.
+  void duplication(const Block& blk, const FileCtx& ctx) {
+    std::uint32_t line = blk.line;
+    std::string_view t;
+    for (const auto& l : blk.lines)
+      if (!trim(l.text).empty()) {
+        line = l.no;
+        const std::size_t comma = l.text.find(',');
+        t = trim(l.text.substr(0, comma == std::string_view::npos ? std::min<std::size_t>(10, l.text.size()) : comma));
+        break;
+      }
+    std::int64_t f = 1;
+    if (!t.empty()) {
+      NumStatus st = parse_int(t, f);
+      if (st != NumStatus::Ok || f < 0 || f > 5) {
+        diag_.error(loc(ctx, line), blk.written, "DFLAG",
+                    fmt::format("field DFLAG: '{}' is not 1 (warn, keep the first), 2 (warn, take the new), 3 (error), "
+                                "4 (take the new silently) or 5 (keep the first silently)", t));
+        return;
+      }
+    }
+    dup_flag_ = f == 0 ? 1 : static_cast<int>(f);
+  }
+
+  void define_parameter(const std::string& name, Parameter p, bool local, const std::string& kw, const std::string& field) {
     std::string key = to_upper(name);
+    auto& scope = local && !scopes_.empty() ? scopes_.back() : global_;
+    if (auto old = scope.find(key); old != scope.end()) {
+      const bool take = dup_flag_ == 2 || dup_flag_ == 4;
+      const std::string first = old->second.loc.line > 0
+                                    ? fmt::format("{}:{}", old->second.loc.file, old->second.loc.line)
+                                    : old->second.loc.file;
+      if (dup_flag_ == 1 || dup_flag_ == 2)
+        diag_.warning(p.loc, kw, field,
+                      fmt::format("parameter {} is defined again (first at {}): the {} definition is used "
+                                  "(*PARAMETER_DUPLICATION DFLAG = {})",
+                                  name, first, take ? "new" : "first", dup_flag_));
+      else if (dup_flag_ == 3)
+        diag_.error(p.loc, kw, field,
+                    fmt::format("parameter {} is defined again (first at {}); *PARAMETER_DUPLICATION DFLAG = 3 "
+                                "makes this an error", name, first));
+      if (!take) return;
+    }
     if (local && !scopes_.empty()) {
       scopes_.back()[key] = std::move(p);
       return;
@@ -704,7 +752,7 @@ class Reader {
         if (!split_prmr(prmr, p.type, name, ctx, l.no, blk.written, fprm)) continue;
         p.loc = loc(ctx, l.no);
         if (!parameter_value(val, p.type, p, ctx, l.no, blk.written, fval, name)) continue;
-        define_parameter(name, std::move(p), local);
+        define_parameter(name, std::move(p), local, blk.written, fprm);
       }
     }
   }
@@ -757,7 +805,7 @@ class Reader {
         }
         p.number = p.type == 'I' ? std::trunc(*v) : *v;
       }
-      define_parameter(name, std::move(p), local);
+      define_parameter(name, std::move(p), local, blk.written, "PRMR");
     }
   }
 
@@ -1096,6 +1144,7 @@ class Reader {
   Diagnostics& diag_;
   ReadOptions opts_;
   Format deck_format_ = Format::Fixed;
+  int dup_flag_ = 1;  ///< *PARAMETER_DUPLICATION DFLAG in force
   std::string master_dir_;
   std::vector<std::string> include_paths_;
   std::vector<FileId> stack_;                                  ///< files being read (include chain)

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "keyword/lexer.hpp"
 #include "model/binders/binder.hpp"
 
 namespace pontoon::model {
@@ -136,6 +137,27 @@ bool structural(const std::string& kw) {
 
 /// Data rows of a block whose first field is an ID of `pool` (for keywords without a binder).
 void register_foreign(BuildContext& ctx, const Record& rec) {
+  if (!rec.schema) {
+    // An unknown *MAT_ keyword (no schema): its ID is the first field of the first data card
+    // (after the title line of _TITLE), so that parts using it name it.
+    const std::string& kw = rec.keyword();
+    if (kw.rfind("*MAT_", 0) != 0 || kw.rfind("*MAT_ADD_", 0) == 0 || kw.rfind("*MAT_THERMAL_", 0) == 0) return;
+    const bool title = kw.size() > 6 && kw.compare(kw.size() - 6, 6, "_TITLE") == 0;
+    bool skipped = !title;
+    for (const std::string& l : rec.raw_lines) {
+      if (!skipped) {
+        skipped = true;
+        continue;
+      }
+      const std::size_t comma = l.find(',');
+      const std::size_t w = rec.format == keyword::Format::Long ? 20 : 10;
+      std::string_view t = keyword::trim(std::string_view(l).substr(0, comma != std::string::npos ? comma : std::min(w, l.size())));
+      std::int64_t id = 0;
+      if (keyword::parse_int(t, id) == keyword::NumStatus::Ok && id != 0) ctx.foreign["material"].emplace(id, &rec);
+      return;
+    }
+    return;
+  }
   std::string pool = rec.schema->id_pool;
   if (pool.empty()) return;
   const std::string& kw = rec.keyword();
@@ -258,7 +280,11 @@ Model build_model(const keyword::Deck& deck, Diagnostics& diag) {
   std::set<std::string> warned;
   // Pass 1: every block registers what it defines.
   for (const Record& rec : deck.records) {
-    if (rec.directive || !rec.schema) continue;  // directives; unknown keywords (reported by the reader)
+    if (rec.directive) continue;
+    if (!rec.schema) {  // unknown keywords (reported by the reader): an unknown *MAT_ still defines its ID
+      register_foreign(ctx, rec);
+      continue;
+    }
     const std::string& kw = rec.keyword();
     if (structural(kw)) continue;
     if (Binder b = find_binder(rec)) {

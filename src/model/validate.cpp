@@ -93,7 +93,8 @@ void validate(BuildContext& ctx) {
                                  section_keyword(s), kind_name(kind), section_needed(kind)));
       } else if (kind == 2 && zero_thick[i] > 0) {
         const auto& t = std::get<ShellSection>(s.data).t;
-        if (t[0] <= 0 && t[1] <= 0 && t[2] <= 0 && t[3] <= 0)
+        const int ef = std::get<ShellSection>(s.data).elform;  // 13-15: 2-D (plane strain, axisymmetric): no thickness
+        if (ef != 13 && ef != 14 && ef != 15 && t[0] <= 0 && t[1] <= 0 && t[2] <= 0 && t[3] <= 0)
           part_error(ctx, p, "SECID",
                      fmt::format("part {}: {} shell elements have no thickness (section {} T1..T4 are 0 and the elements give none)",
                                  p.id, zero_thick[i], s.id));

@@ -323,10 +323,13 @@ Index BuildContext::ref(Space s, Id id, const Record& rec, std::uint32_t line, s
   const std::string sep = subject.empty() ? "" : subject + ": ";
   if (auto pool = foreign.find(space_pool(s)); pool != foreign.end()) {
     if (auto f = pool->second.find(id); f != pool->second.end()) {
+      const Record& def = *f->second;
+      // Name the keyword and where it is, so that the reason is not hidden behind "not defined".
+      const std::string what = def.schema ? "which is read but not simulated" : "which is not a known keyword";
       if (!foreign_warned.insert({static_cast<int>(s), id}).second) return kInvalidIndex;
       warning(rec, line, std::string(field),
-              fmt::format("{}{} = {}: {} {} is defined by {}, which is read but not simulated", sep, field, id,
-                          space_name(s), id, f->second->keyword()));
+              fmt::format("{}{} = {}: {} {} is defined by {} at {}:{}, {}: {} {} is not supported", sep, field, id,
+                          space_name(s), id, def.keyword(), deck.file(def.file), def.line, what, space_name(s), id));
       return kInvalidIndex;
     }
   }

@@ -84,8 +84,14 @@ void bind_mat_null(BuildContext& ctx, const Record& rec) {
   p.cerod = r.r("CEROD");
   p.ym = r.r("YM");
   p.pr = r.r("PR");
-  if (p.pc > 0)
-    ctx.error(rec, r.line("PC"), "PC", fmt::format("material {}: pressure cutoff PC = {} must be <= 0", r.i("MID"), p.pc));
+  if (p.pc > 0) {
+    // LS-DYNA documents PC <= 0 but does not refuse a positive value; the cutoff is a tension
+    // limit, so a positive entry is read as its magnitude (docs/input-format.md).
+    ctx.warning(rec, r.line("PC"), "PC",
+                fmt::format("material {}: pressure cutoff PC = {} is positive (LS-DYNA documents PC <= 0); "
+                            "read as the tension cutoff -{}", r.i("MID"), p.pc, p.pc));
+    p.pc = -p.pc;
+  }
   if (p.mu < 0)
     ctx.error(rec, r.line("MU"), "MU", fmt::format("material {}: viscosity MU = {} must be >= 0", r.i("MID"), p.mu));
   Material m;

@@ -209,6 +209,19 @@ TEST(ModelErrors, ManyBadElementsAreSummarised) {
 TEST(ModelErrors, ReferenceToParsedOnlyKeywordIsAWarning) {
   auto b = build(solid_deck("*ELEMENT_SOLID\n1,2,1,2,3,4,5,6,7,8\n*PART\nj\n2,1,15\n*MAT_JOHNSON_COOK\n15,7800,8.0e10,2.0e11,0.3\n"));
   EXPECT_FALSE(b.has(Severity::Error, "material 15 is not defined")) << b.messages();
-  EXPECT_TRUE(b.has(Severity::Warning, "material 15 is defined by *MAT_JOHNSON_COOK, which is read but not simulated"))
+  EXPECT_TRUE(b.has(Severity::Warning, "MID = 15: material 15 is defined by *MAT_JOHNSON_COOK at deck.k:24, which is read "
+                                        "but not simulated: material 15 is not supported"))
       << b.messages();
+}
+
+// An unknown material keyword (no schema) still defines its ID: the part names the keyword and
+// where it is instead of "material 16 is not defined" (with and without _TITLE).
+TEST(ModelErrors, ReferenceToUnknownMaterialKeyword) {
+  auto b = build(solid_deck("*ELEMENT_SOLID\n1,2,1,2,3,4,5,6,7,8\n2,3,1,2,3,4,5,6,7,8\n*PART\nj\n2,1,16\nk\n3,1,17\n"
+                            "*MAT_FABRIC\n        16    1000.0\n*MAT_SOMETHING_NEW_TITLE\n17 title\n17,1000.0\n"));
+  EXPECT_FALSE(b.has(Severity::Error, "is not defined")) << b.messages();
+  EXPECT_TRUE(b.has(Severity::Warning, "MID = 16: material 16 is defined by *MAT_FABRIC at deck.k:27, which is not a "
+                                       "known keyword: material 16 is not supported"))
+      << b.messages();
+  EXPECT_TRUE(b.has(Severity::Warning, "material 17 is defined by *MAT_SOMETHING_NEW_TITLE at deck.k:29")) << b.messages();
 }
