@@ -5,6 +5,7 @@ add_library(pontoon_keyword STATIC
   expression.cpp
   lexer.cpp
   limits.cpp
+  transform.cpp
   record.cpp
   reader.cpp
   writer.cpp

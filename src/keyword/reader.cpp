@@ -25,6 +25,7 @@
 #include "keyword/lexer.hpp"
 #include "keyword/limits.hpp"
 #include "keyword/predicate.hpp"
+#include "keyword/transform.hpp"
 #include "keyword/writer.hpp"
 
 namespace pontoon::keyword {
@@ -375,6 +376,22 @@ class Reader {
       include(blk, ctx);
       return true;
     }
+    if (n == "DEFINE_TRANSFORMATION" || n == "DEFINE_TRANSFORMATION_TITLE") {
+      // Used by the reader for *INCLUDE_TRANSFORM: kept as a directive, read with diagnostics.
+      directive(blk, ctx);
+      Record& rec = deck_.records.back();
+      if (rec.schema) {
+        rec.values.clear();
+        rec.cards.clear();
+        read_cards(rec, blk, ctx, false);
+      }
+      return true;
+    }
+    if (n == "INCLUDE_TRANSFORM") {
+      directive(blk, ctx);
+      include_transform(blk, ctx);
+      return true;
+    }
     if (n.rfind("INCLUDE_", 0) == 0) {
       directive(blk, ctx);
       diag_.warning(loc(ctx, blk.line), blk.written, "",
@@ -580,6 +597,145 @@ class Reader {
     scopes_.pop_back();
     stack_.pop_back();
     if (after) after(first);
+  }
+
+  /// *INCLUDE_TRANSFORM: read the file, then apply offsets, unit factors and TRANID to what it
+  /// added. The *DEFINE_TRANSFORMATION must come before (LS-DYNA's rule).
+  void include_transform(const Block& blk, const FileCtx& ctx) {
+    Record& rec = deck_.records.back();
+    if (!rec.schema) return;
+    rec.values.clear();
+    rec.cards.clear();
+    read_cards(rec, blk, ctx, false);  // with diagnostics: the cards matter here
+    auto get = [&](const Record& r, std::string_view f, std::uint32_t* line = nullptr) -> const Value* {
+      for (const Card& c : r.cards)
+        for (std::size_t k = 0; k < c.schema->fields.size(); ++k)
+          if (!c.schema->fields[k].unused && c.schema->fields[k].name == f) {
+            if (line) *line = c.line;
+            return &r.values[c.first + k];
+          }
+      return nullptr;
+    };
+    auto num = [](const Value* v, double d) {
+      if (!v) return d;
+      if (v->kind == Value::Kind::Int) return static_cast<double>(v->i);
+      return v->kind == Value::Kind::Real ? v->r : d;
+    };
+    auto text = [&](const Value* v) { return v && v->kind == Value::Kind::String ? std::string(trim(deck_.string(v->s))) : std::string(); };
+    std::uint32_t name_line = blk.line;
+    const std::string name = text(get(rec, "FILENAME", &name_line));
+    if (name.empty()) return;  // reported by read_cards (FILENAME is required)
+    IncludeTransform t;
+    t.where = loc(ctx, blk.line);
+    static const char* offs[8] = {"IDNOFF", "IDEOFF", "IDPOFF", "IDMOFF", "IDSOFF", "IDFOFF", "IDDOFF", "IDROFF"};
+    for (int k = 0; k < 8; ++k) {
+      const Value* v = get(rec, offs[k]);
+      t.offset[static_cast<std::size_t>(k)] = v && v->kind == Value::Kind::Int ? v->i : 0;
+    }
+    bool ok = true;
+    auto fct = [&](const char* f) {
+      std::uint32_t line = blk.line;
+      const double x = num(get(rec, f, &line), 1.0);
+      if (!(std::isfinite(x) && x >= 0)) {
+        diag_.error(loc(ctx, line), blk.written, f, fmt::format("field {}: factor {} must be positive (0 means 1)", f, x));
+        ok = false;
+      }
+      return x == 0 ? 1.0 : x;
+    };
+    t.fctmas = fct("FCTMAS");
+    t.fcttim = fct("FCTTIM");
+    t.fctlen = fct("FCTLEN");
+    for (const char* f : {"PREFIX", "SUFFIX"})
+      if (!text(get(rec, f)).empty())
+        diag_.warning(loc(ctx, blk.line), blk.written, f, fmt::format("field {}: titles are not changed ({} is not applied)", f, f));
+    if (std::string tem = text(get(rec, "FCTTEM")); !tem.empty() && tem != "1.0" && tem != "1" && tem != "0")
+      diag_.warning(loc(ctx, blk.line), blk.written, "FCTTEM",
+                    fmt::format("field FCTTEM: temperature conversion '{}' is not applied (no temperature is simulated)", tem));
+    if (num(get(rec, "INCOUT1"), 0) == 1)
+      diag_.warning(loc(ctx, blk.line), blk.written, "INCOUT1", "field INCOUT1: DYNA.INC (the transformed data) is not written");
+    std::uint32_t tran_line = blk.line;
+    const double tranid = num(get(rec, "TRANID", &tran_line), 0);
+    if (tranid != 0 && !transformation(static_cast<std::int64_t>(tranid), t, loc(ctx, tran_line), blk.written)) ok = false;
+    if (!ok) return;
+    read_include(blk, ctx, name, name_line, [&](std::size_t first) { apply_include_transform(deck_, first, t, diag_); });
+  }
+
+  /// Compose *DEFINE_TRANSFORMATION `id` (read earlier) into `t`: SCALE, ROTATE and TRANSL, in
+  /// the order given; the other options are refused.
+  bool transformation(std::int64_t id, IncludeTransform& t, const SourceLoc& at, const std::string& kw) {
+    const Record* def = nullptr;
+    for (const Record& r : deck_.records)
+      if (r.schema && r.keyword() == "*DEFINE_TRANSFORMATION") {
+        for (const Card& c : r.cards)
+          for (std::size_t k = 0; k < c.schema->fields.size(); ++k)
+            if (c.schema->fields[k].name == "TRANID" && r.values[c.first + k].kind == Value::Kind::Int &&
+                r.values[c.first + k].i == id)
+              def = &r;
+      }
+    if (!def) {
+      diag_.error(at, kw, "TRANID", fmt::format("field TRANID: *DEFINE_TRANSFORMATION {} is not defined before this keyword", id));
+      return false;
+    }
+    double A[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+    bool ok = true;
+    for (const Card& c : def->cards) {
+      if (c.schema->name != "op") continue;
+      std::string op;
+      double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      for (std::size_t k = 0; k < c.schema->fields.size(); ++k) {
+        const auto& f = c.schema->fields[k];
+        const Value& v = def->values[c.first + k];
+        if (f.name == "OPTION" && v.kind == Value::Kind::String) op = to_upper(trim(deck_.string(v.s)));
+        else if (f.name.size() == 2 && f.name[0] == 'A') a[f.name[1] - '0'] = v.kind == Value::Kind::Real ? v.r : v.kind == Value::Kind::Int ? static_cast<double>(v.i) : 0.0;
+      }
+      if (op.empty()) continue;
+      double B[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+      const SourceLoc here{deck_.file(def->file), static_cast<int>(c.line)};
+      if (op == "TRANSL") {
+        for (int i = 0; i < 3; ++i) B[i][3] = a[i + 1];
+      } else if (op == "SCALE") {
+        for (int i = 0; i < 3; ++i) B[i][i] = a[i + 1] == 0 ? 1.0 : a[i + 1];
+      } else if (op == "ROTATE") {
+        double d[3] = {a[1], a[2], a[3]};
+        const double nrm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        if (nrm == 0) {
+          diag_.error(here, "*DEFINE_TRANSFORMATION", "A1",
+                      "ROTATE with a zero direction A1..A3 (the form by nodes) is not supported");
+          ok = false;
+          continue;
+        }
+        for (double& x : d) x /= nrm;
+        const double th = a[7] * M_PI / 180.0, c0 = std::cos(th), s0 = std::sin(th);
+        // Rodrigues' rotation about the axis through (A4, A5, A6).
+        const double R[3][3] = {{c0 + d[0] * d[0] * (1 - c0), d[0] * d[1] * (1 - c0) - d[2] * s0, d[0] * d[2] * (1 - c0) + d[1] * s0},
+                                {d[1] * d[0] * (1 - c0) + d[2] * s0, c0 + d[1] * d[1] * (1 - c0), d[1] * d[2] * (1 - c0) - d[0] * s0},
+                                {d[2] * d[0] * (1 - c0) - d[1] * s0, d[2] * d[1] * (1 - c0) + d[0] * s0, c0 + d[2] * d[2] * (1 - c0)}};
+        const double p[3] = {a[4], a[5], a[6]};
+        for (int i = 0; i < 3; ++i) {
+          B[i][3] = p[i];
+          for (int j = 0; j < 3; ++j) {
+            B[i][j] = R[i][j];
+            B[i][3] -= R[i][j] * p[j];
+          }
+        }
+      } else {
+        diag_.error(here, "*DEFINE_TRANSFORMATION", "OPTION",
+                    fmt::format("field OPTION: {} is not supported (SCALE, ROTATE and TRANSL are)", op));
+        ok = false;
+        continue;
+      }
+      double C[3][4];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+          C[i][j] = (j == 3 ? B[i][3] : 0.0);
+          for (int k = 0; k < 3; ++k) C[i][j] += B[i][k] * A[k][j];
+        }
+      std::memcpy(A, C, sizeof A);
+    }
+    t.affine = true;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) t.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = A[i][j];
+    return ok;
   }
 
   // ---------------------------------------------------------------- parameters

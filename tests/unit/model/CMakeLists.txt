@@ -8,6 +8,7 @@ add_executable(test_model
   test_sph_materials.cpp
   test_bounded_input.cpp
   test_compat.cpp
+  test_include_transform.cpp
 )
 target_link_libraries(test_model PRIVATE pontoon_model GTest::gtest_main)
 pontoon_set_warnings(test_model)
