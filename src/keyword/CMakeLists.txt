@@ -4,6 +4,8 @@ add_library(pontoon_keyword STATIC
   predicate.cpp
   expression.cpp
   lexer.cpp
+  limits.cpp
+  transform.cpp
   record.cpp
   reader.cpp
   writer.cpp

@@ -6,9 +6,12 @@
 /// The only keywords known by name here are the reader directives *KEYWORD, *TITLE,
 /// *INCLUDE*, *PARAMETER*, *COMMENT and *END; every other layout comes from the registry.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fmt/format.h>
 #include <unordered_map>
 
@@ -20,7 +23,9 @@
 #include "keyword/deck.hpp"
 #include "keyword/expression.hpp"
 #include "keyword/lexer.hpp"
+#include "keyword/limits.hpp"
 #include "keyword/predicate.hpp"
+#include "keyword/transform.hpp"
 #include "keyword/writer.hpp"
 
 namespace pontoon::keyword {
@@ -75,7 +80,7 @@ class FileText {
   std::string buf_;
 };
 
-bool read_whole_file(const std::string& path, std::string& out);
+bool read_whole_fd(int fd, std::string& out);
 
 /// Ask for transparent huge pages on a large, not yet touched buffer: a million-row table
 /// otherwise spends much of its time in page faults. A hint only; errors are ignored.
@@ -93,43 +98,65 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
 }
 
 bool FileText::open(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: a FIFO swapped in after the type check must not block the reader.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return false;
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return false;
+  }
+  if (st.st_size > 0) {
     size_ = static_cast<std::size_t>(st.st_size);
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    ::close(fd);
     if (p != MAP_FAILED) {
+      ::close(fd);
       ::madvise(p, size_, MADV_SEQUENTIAL);
       map_ = p;
       return true;
     }
     size_ = 0;
-    return read_whole_file(path, buf_);
   }
+  bool ok = read_whole_fd(fd, buf_);
   ::close(fd);
-  return read_whole_file(path, buf_);
-}
-
-bool read_whole_file(const std::string& path, std::string& out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  std::error_code ec;
-  auto size = fs::file_size(path, ec);
-  if (!ec) out.resize(static_cast<std::size_t>(size));
-  std::size_t got = ec ? 0 : std::fread(out.data(), 1, out.size(), f);
-  if (ec || got != out.size()) {
-    // Size unknown or changed: read in chunks.
-    out.resize(got);
-    char buf[1 << 16];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
-  }
-  bool ok = !std::ferror(f);
-  std::fclose(f);
   return ok;
 }
+
+bool read_whole_fd(int fd, std::string& out) {
+  out.clear();
+  char buf[1 << 16];
+  while (true) {
+    ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n == 0) return true;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+/// What a path is, for messages: "" for a regular file, else why it cannot be read as a deck.
+std::string not_a_deck_file(const std::string& path, struct stat* out = nullptr) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return "does not exist";
+    return std::strerror(errno);
+  }
+  if (out) *out = st;
+  if (S_ISREG(st.st_mode)) return {};
+  if (S_ISDIR(st.st_mode)) return "is a directory";
+  if (S_ISFIFO(st.st_mode)) return "is not a regular file (a FIFO)";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "is not a regular file (a device)";
+  if (S_ISSOCK(st.st_mode)) return "is not a regular file (a socket)";
+  return "is not a regular file";
+}
+
+/// Identity of a file (device, inode): hard links and different spellings of a path compare equal.
+using FileId = std::pair<std::uint64_t, std::uint64_t>;
+struct FileIdHash {
+  std::size_t operator()(const FileId& f) const { return std::hash<std::uint64_t>()(f.first * 1000003u ^ f.second); }
+};
 
 std::string join_path(const std::string& dir, const std::string& name) {
   if (dir.empty()) return fs::path(name).lexically_normal().string();
@@ -137,11 +164,6 @@ std::string join_path(const std::string& dir, const std::string& name) {
 }
 
 std::string dir_of(const std::string& path) { return fs::path(path).parent_path().string(); }
-
-bool is_regular_file(const std::string& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec);
-}
 
 const char* type_word(FieldType t) {
   switch (t) {
@@ -223,11 +245,17 @@ class Reader {
   void read_master(const std::string& path, const std::string* text) {
     FileText file;
     std::string_view view;
+    struct stat st {};
+    const std::string why = not_a_deck_file(path, &st);
     if (text) {
       view = *text;
     } else {
+      if (!why.empty()) {
+        diag_.error({path, 0}, "", "", fmt::format("the deck file {}", why));
+        return;
+      }
       if (!file.open(path)) {
-        diag_.error({path, 0}, "", "", "cannot open the deck file");
+        diag_.error({path, 0}, "", "", fmt::format("cannot read the deck file: {}", std::strerror(errno)));
         return;
       }
       view = file.view();
@@ -238,8 +266,7 @@ class Reader {
     ctx.path = path;
     ctx.dir = master_dir_;
     ctx.master = true;
-    std::error_code ec;
-    if (is_regular_file(path)) stack_.push_back(fs::weakly_canonical(path, ec).string());
+    if (why.empty()) stack_.push_back({static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)});
     scopes_.emplace_back();
     read_text(view, ctx);
   }
@@ -349,6 +376,22 @@ class Reader {
       include(blk, ctx);
       return true;
     }
+    if (n == "DEFINE_TRANSFORMATION" || n == "DEFINE_TRANSFORMATION_TITLE") {
+      // Used by the reader for *INCLUDE_TRANSFORM: kept as a directive, read with diagnostics.
+      directive(blk, ctx);
+      Record& rec = deck_.records.back();
+      if (rec.schema) {
+        rec.values.clear();
+        rec.cards.clear();
+        read_cards(rec, blk, ctx, false);
+      }
+      return true;
+    }
+    if (n == "INCLUDE_TRANSFORM") {
+      directive(blk, ctx);
+      include_transform(blk, ctx);
+      return true;
+    }
     if (n.rfind("INCLUDE_", 0) == 0) {
       directive(blk, ctx);
       diag_.ignored(loc(ctx, blk.line), blk.written, "",
@@ -365,7 +408,12 @@ class Reader {
       expressions(blk, ctx, n == "PARAMETER_EXPRESSION_LOCAL");
       return true;
     }
-    if (n.rfind("PARAMETER_", 0) == 0) {  // *PARAMETER_DUPLICATION etc.: kept, no effect
+    if (n == "PARAMETER_DUPLICATION") {
+      directive(blk, ctx);
+      duplication(blk, ctx);
+      return true;
+    }
+    if (n.rfind("PARAMETER_", 0) == 0) {  // other *PARAMETER_ variants: kept, no effect
       directive(blk, ctx);
       return true;
     }
@@ -455,71 +503,239 @@ class Reader {
       // *INCLUDE_PATH_RELATIVE: from the directory of the file holding the keyword.
       const std::string& base = blk.name == "INCLUDE_PATH" ? master_dir_ : ctx.dir;
       for (auto& [p, line] : names) {
+        std::replace(p.begin(), p.end(), '\\', '/');
         fs::path pp(p);
         include_paths_.push_back(pp.is_absolute() ? p : join_path(base, p));
       }
       return;
     }
     if (names.empty()) {
-      diag_.error(loc(ctx, blk.line), blk.written, "FILENAME", "*INCLUDE without a file name");
+      // LS-DYNA reads an *INCLUDE whose file-name lines are all comments as an empty include.
+      diag_.warning(loc(ctx, blk.line), blk.written, "FILENAME", "no file name (every line is blank or a comment): nothing is included");
       return;
     }
-    for (auto& [name, line] : names) {
-      std::vector<std::string> tried;
-      std::string found;
-      if (fs::path(name).is_absolute()) {
-        tried.push_back(name);
-      } else {
-        tried.push_back(join_path(ctx.dir, name));
-        for (const auto& d : include_paths_) tried.push_back(join_path(d, name));
-        tried.push_back(join_path(master_dir_, name));
-      }
-      for (const auto& t : tried) {
-        if (is_regular_file(t)) {
-          found = t;
-          break;
-        }
-      }
-      if (found.empty()) {
-        std::string where;
-        std::vector<std::string> uniq;
-        for (const auto& t : tried)
-          if (std::find(uniq.begin(), uniq.end(), t) == uniq.end()) uniq.push_back(t);
-        for (const auto& t : uniq) { if (!where.empty()) where += ", "; where += t; }
-        diag_.error(loc(ctx, line), blk.written, "FILENAME",
-                    fmt::format("include file '{}' not found (looked for {})", name, where));
-        continue;
-      }
-      std::error_code ec;
-      std::string canon = fs::weakly_canonical(found, ec).string();
-      if (std::find(stack_.begin(), stack_.end(), canon) != stack_.end()) {
-        diag_.error(loc(ctx, line), blk.written, "FILENAME",
-                    fmt::format("include file '{}' includes itself (include cycle)", name));
-        continue;
-      }
-      if (ctx.depth + 1 > kMaxIncludeDepth) {
-        diag_.error(loc(ctx, line), blk.written, "FILENAME",
-                    fmt::format("includes nested deeper than {} levels", kMaxIncludeDepth));
-        continue;
-      }
-      FileText text;
-      if (!text.open(found)) {
-        diag_.error(loc(ctx, line), blk.written, "FILENAME", fmt::format("cannot read include file '{}'", found));
-        continue;
-      }
-      FileCtx sub;
-      sub.index = file_index(found);
-      sub.path = found;
-      sub.dir = dir_of(found);
-      sub.format = blk.suffix ? blk.format : deck_format_;
-      sub.master = false;
-      sub.depth = ctx.depth + 1;
-      stack_.push_back(canon);
-      scopes_.emplace_back();
-      read_text(text.view(), sub);
-      scopes_.pop_back();
-      stack_.pop_back();
+    for (auto& [name, line] : names) read_include(blk, ctx, name, line, nullptr);
+  }
+
+  /// Find, check and read one include file. `after` (may be null) runs over the records the
+  /// file added (*INCLUDE_TRANSFORM).
+  void read_include(const Block& blk, const FileCtx& ctx, std::string name, std::uint32_t line,
+                    const std::function<void(std::size_t first_record)>& after) {
+    // Windows separators: LS-DYNA decks written on Windows use `sub\part.k`.
+    std::replace(name.begin(), name.end(), '\\', '/');
+    std::vector<std::string> tried;
+    if (fs::path(name).is_absolute()) {
+      tried.push_back(name);
+    } else {
+      tried.push_back(join_path(ctx.dir, name));
+      for (const auto& d : include_paths_) tried.push_back(join_path(d, name));
+      tried.push_back(join_path(master_dir_, name));
     }
+    std::string found, odd, odd_why;
+    struct stat st {};
+    for (const auto& t : tried) {
+      struct stat ts {};
+      std::string why = not_a_deck_file(t, &ts);
+      if (why.empty()) {
+        found = t;
+        st = ts;
+        break;
+      }
+      if (odd.empty() && why != "does not exist") odd = t, odd_why = why;
+    }
+    if (found.empty()) {
+      if (!odd.empty()) {
+        diag_.error(loc(ctx, line), blk.written, "FILENAME", fmt::format("include file '{}' ({}) {}", name, odd, odd_why));
+        return;
+      }
+      std::string where;
+      std::vector<std::string> uniq;
+      for (const auto& t : tried)
+        if (std::find(uniq.begin(), uniq.end(), t) == uniq.end()) uniq.push_back(t);
+      for (const auto& t : uniq) { if (!where.empty()) where += ", "; where += t; }
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("include file '{}' not found (looked for {})", name, where));
+      return;
+    }
+    const FileId id{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+    if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("include file '{}' includes itself (include cycle)", name));
+      return;
+    }
+    if (ctx.depth + 1 > kMaxIncludeDepth) {
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("includes nested deeper than {} levels", kMaxIncludeDepth));
+      return;
+    }
+    const std::uint64_t reads = ++reads_[id];
+    if (reads > max_include_reads()) {
+      if (reads == max_include_reads() + 1)
+        diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                    fmt::format("include file '{}' is read more than {} times in this deck (set PONTOON_MAX_INCLUDE_READS "
+                                "to change the limit); further reads are skipped",
+                                name, max_include_reads()));
+      return;
+    }
+    FileText text;
+    if (!text.open(found)) {
+      diag_.error(loc(ctx, line), blk.written, "FILENAME",
+                  fmt::format("cannot read include file '{}': {}", found, std::strerror(errno)));
+      return;
+    }
+    FileCtx sub;
+    sub.index = file_index(found);
+    sub.path = found;
+    sub.dir = dir_of(found);
+    sub.format = blk.suffix ? blk.format : deck_format_;
+    sub.master = false;
+    sub.depth = ctx.depth + 1;
+    const std::size_t first = deck_.records.size();
+    stack_.push_back(id);
+    scopes_.emplace_back();
+    read_text(text.view(), sub);
+    scopes_.pop_back();
+    stack_.pop_back();
+    if (after) after(first);
+  }
+
+  /// *INCLUDE_TRANSFORM: read the file, then apply offsets, unit factors and TRANID to what it
+  /// added. The *DEFINE_TRANSFORMATION must come before (LS-DYNA's rule).
+  void include_transform(const Block& blk, const FileCtx& ctx) {
+    Record& rec = deck_.records.back();
+    if (!rec.schema) return;
+    rec.values.clear();
+    rec.cards.clear();
+    read_cards(rec, blk, ctx, false);  // with diagnostics: the cards matter here
+    auto get = [&](const Record& r, std::string_view f, std::uint32_t* line = nullptr) -> const Value* {
+      for (const Card& c : r.cards)
+        for (std::size_t k = 0; k < c.schema->fields.size(); ++k)
+          if (!c.schema->fields[k].unused && c.schema->fields[k].name == f) {
+            if (line) *line = c.line;
+            return &r.values[c.first + k];
+          }
+      return nullptr;
+    };
+    auto num = [](const Value* v, double d) {
+      if (!v) return d;
+      if (v->kind == Value::Kind::Int) return static_cast<double>(v->i);
+      return v->kind == Value::Kind::Real ? v->r : d;
+    };
+    auto text = [&](const Value* v) { return v && v->kind == Value::Kind::String ? std::string(trim(deck_.string(v->s))) : std::string(); };
+    std::uint32_t name_line = blk.line;
+    const std::string name = text(get(rec, "FILENAME", &name_line));
+    if (name.empty()) return;  // reported by read_cards (FILENAME is required)
+    IncludeTransform t;
+    t.where = loc(ctx, blk.line);
+    static const char* offs[8] = {"IDNOFF", "IDEOFF", "IDPOFF", "IDMOFF", "IDSOFF", "IDFOFF", "IDDOFF", "IDROFF"};
+    for (int k = 0; k < 8; ++k) {
+      const Value* v = get(rec, offs[k]);
+      t.offset[static_cast<std::size_t>(k)] = v && v->kind == Value::Kind::Int ? v->i : 0;
+    }
+    bool ok = true;
+    auto fct = [&](const char* f) {
+      std::uint32_t line = blk.line;
+      const double x = num(get(rec, f, &line), 1.0);
+      if (!(std::isfinite(x) && x >= 0)) {
+        diag_.error(loc(ctx, line), blk.written, f, fmt::format("field {}: factor {} must be positive (0 means 1)", f, x));
+        ok = false;
+      }
+      return x == 0 ? 1.0 : x;
+    };
+    t.fctmas = fct("FCTMAS");
+    t.fcttim = fct("FCTTIM");
+    t.fctlen = fct("FCTLEN");
+    for (const char* f : {"PREFIX", "SUFFIX"})
+      if (!text(get(rec, f)).empty())
+        diag_.warning(loc(ctx, blk.line), blk.written, f, fmt::format("field {}: titles are not changed ({} is not applied)", f, f));
+    if (std::string tem = text(get(rec, "FCTTEM")); !tem.empty() && tem != "1.0" && tem != "1" && tem != "0")
+      diag_.warning(loc(ctx, blk.line), blk.written, "FCTTEM",
+                    fmt::format("field FCTTEM: temperature conversion '{}' is not applied (no temperature is simulated)", tem));
+    if (num(get(rec, "INCOUT1"), 0) == 1)
+      diag_.warning(loc(ctx, blk.line), blk.written, "INCOUT1", "field INCOUT1: DYNA.INC (the transformed data) is not written");
+    std::uint32_t tran_line = blk.line;
+    const double tranid = num(get(rec, "TRANID", &tran_line), 0);
+    if (tranid != 0 && !transformation(static_cast<std::int64_t>(tranid), t, loc(ctx, tran_line), blk.written)) ok = false;
+    if (!ok) return;
+    read_include(blk, ctx, name, name_line, [&](std::size_t first) { apply_include_transform(deck_, first, t, diag_); });
+  }
+
+  /// Compose *DEFINE_TRANSFORMATION `id` (read earlier) into `t`: SCALE, ROTATE and TRANSL, in
+  /// the order given; the other options are refused.
+  bool transformation(std::int64_t id, IncludeTransform& t, const SourceLoc& at, const std::string& kw) {
+    const Record* def = nullptr;
+    for (const Record& r : deck_.records)
+      if (r.schema && r.keyword() == "*DEFINE_TRANSFORMATION") {
+        for (const Card& c : r.cards)
+          for (std::size_t k = 0; k < c.schema->fields.size(); ++k)
+            if (c.schema->fields[k].name == "TRANID" && r.values[c.first + k].kind == Value::Kind::Int &&
+                r.values[c.first + k].i == id)
+              def = &r;
+      }
+    if (!def) {
+      diag_.error(at, kw, "TRANID", fmt::format("field TRANID: *DEFINE_TRANSFORMATION {} is not defined before this keyword", id));
+      return false;
+    }
+    double A[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+    bool ok = true;
+    for (const Card& c : def->cards) {
+      if (c.schema->name != "op") continue;
+      std::string op;
+      double a[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      for (std::size_t k = 0; k < c.schema->fields.size(); ++k) {
+        const auto& f = c.schema->fields[k];
+        const Value& v = def->values[c.first + k];
+        if (f.name == "OPTION" && v.kind == Value::Kind::String) op = to_upper(trim(deck_.string(v.s)));
+        else if (f.name.size() == 2 && f.name[0] == 'A') a[f.name[1] - '0'] = v.kind == Value::Kind::Real ? v.r : v.kind == Value::Kind::Int ? static_cast<double>(v.i) : 0.0;
+      }
+      if (op.empty()) continue;
+      double B[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+      const SourceLoc here{deck_.file(def->file), static_cast<int>(c.line)};
+      if (op == "TRANSL") {
+        for (int i = 0; i < 3; ++i) B[i][3] = a[i + 1];
+      } else if (op == "SCALE") {
+        for (int i = 0; i < 3; ++i) B[i][i] = a[i + 1] == 0 ? 1.0 : a[i + 1];
+      } else if (op == "ROTATE") {
+        double d[3] = {a[1], a[2], a[3]};
+        const double nrm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        if (nrm == 0) {
+          diag_.error(here, "*DEFINE_TRANSFORMATION", "A1",
+                      "ROTATE with a zero direction A1..A3 (the form by nodes) is not supported");
+          ok = false;
+          continue;
+        }
+        for (double& x : d) x /= nrm;
+        const double th = a[7] * M_PI / 180.0, c0 = std::cos(th), s0 = std::sin(th);
+        // Rodrigues' rotation about the axis through (A4, A5, A6).
+        const double R[3][3] = {{c0 + d[0] * d[0] * (1 - c0), d[0] * d[1] * (1 - c0) - d[2] * s0, d[0] * d[2] * (1 - c0) + d[1] * s0},
+                                {d[1] * d[0] * (1 - c0) + d[2] * s0, c0 + d[1] * d[1] * (1 - c0), d[1] * d[2] * (1 - c0) - d[0] * s0},
+                                {d[2] * d[0] * (1 - c0) - d[1] * s0, d[2] * d[1] * (1 - c0) + d[0] * s0, c0 + d[2] * d[2] * (1 - c0)}};
+        const double p[3] = {a[4], a[5], a[6]};
+        for (int i = 0; i < 3; ++i) {
+          B[i][3] = p[i];
+          for (int j = 0; j < 3; ++j) {
+            B[i][j] = R[i][j];
+            B[i][3] -= R[i][j] * p[j];
+          }
+        }
+      } else {
+        diag_.error(here, "*DEFINE_TRANSFORMATION", "OPTION",
+                    fmt::format("field OPTION: {} is not supported (SCALE, ROTATE and TRANSL are)", op));
+        ok = false;
+        continue;
+      }
+      double C[3][4];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+          C[i][j] = (j == 3 ? B[i][3] : 0.0);
+          for (int k = 0; k < 3; ++k) C[i][j] += B[i][k] * A[k][j];
+        }
+      std::memcpy(A, C, sizeof A);
+    }
+    t.affine = true;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) t.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = A[i][j];
+    return ok;
   }
 
   // ---------------------------------------------------------------- parameters
@@ -533,8 +749,51 @@ class Reader {
     return g == global_.end() ? nullptr : &g->second;
   }
 
-  void define_parameter(const std::string& name, Parameter p, bool local) {
+  /// *PARAMETER_DUPLICATION DFLAG (LS-DYNA): 1 warn and keep the first definition (the
+  /// default), 2 warn and take the new one, 3 error (the first is kept), 4 take the new one
+  /// silently, 5 keep the first silently. It applies to definitions after it.
+  void duplication(const Block& blk, const FileCtx& ctx) {
+    std::uint32_t line = blk.line;
+    std::string_view t;
+    for (const auto& l : blk.lines)
+      if (!trim(l.text).empty()) {
+        line = l.no;
+        const std::size_t comma = l.text.find(',');
+        t = trim(l.text.substr(0, comma == std::string_view::npos ? std::min<std::size_t>(10, l.text.size()) : comma));
+        break;
+      }
+    std::int64_t f = 1;
+    if (!t.empty()) {
+      NumStatus st = parse_int(t, f);
+      if (st != NumStatus::Ok || f < 0 || f > 5) {
+        diag_.error(loc(ctx, line), blk.written, "DFLAG",
+                    fmt::format("field DFLAG: '{}' is not 1 (warn, keep the first), 2 (warn, take the new), 3 (error), "
+                                "4 (take the new silently) or 5 (keep the first silently)", t));
+        return;
+      }
+    }
+    dup_flag_ = f == 0 ? 1 : static_cast<int>(f);
+  }
+
+  void define_parameter(const std::string& name, Parameter p, bool local, const std::string& kw, const std::string& field) {
     std::string key = to_upper(name);
+    auto& scope = local && !scopes_.empty() ? scopes_.back() : global_;
+    if (auto old = scope.find(key); old != scope.end()) {
+      const bool take = dup_flag_ == 2 || dup_flag_ == 4;
+      const std::string first = old->second.loc.line > 0
+                                    ? fmt::format("{}:{}", old->second.loc.file, old->second.loc.line)
+                                    : old->second.loc.file;
+      if (dup_flag_ == 1 || dup_flag_ == 2)
+        diag_.warning(p.loc, kw, field,
+                      fmt::format("parameter {} is defined again (first at {}): the {} definition is used "
+                                  "(*PARAMETER_DUPLICATION DFLAG = {})",
+                                  name, first, take ? "new" : "first", dup_flag_));
+      else if (dup_flag_ == 3)
+        diag_.error(p.loc, kw, field,
+                    fmt::format("parameter {} is defined again (first at {}); *PARAMETER_DUPLICATION DFLAG = 3 "
+                                "makes this an error", name, first));
+      if (!take) return;
+    }
     if (local && !scopes_.empty()) {
       scopes_.back()[key] = std::move(p);
       return;
@@ -649,7 +908,7 @@ class Reader {
         if (!split_prmr(prmr, p.type, name, ctx, l.no, blk.written, fprm)) continue;
         p.loc = loc(ctx, l.no);
         if (!parameter_value(val, p.type, p, ctx, l.no, blk.written, fval, name)) continue;
-        define_parameter(name, std::move(p), local);
+        define_parameter(name, std::move(p), local, blk.written, fprm);
       }
     }
   }
@@ -702,7 +961,7 @@ class Reader {
         }
         p.number = p.type == 'I' ? std::trunc(*v) : *v;
       }
-      define_parameter(name, std::move(p), local);
+      define_parameter(name, std::move(p), local, blk.written, "PRMR");
     }
   }
 
@@ -1041,9 +1300,11 @@ class Reader {
   Diagnostics& diag_;
   ReadOptions opts_;
   Format deck_format_ = Format::Fixed;
+  int dup_flag_ = 1;  ///< *PARAMETER_DUPLICATION DFLAG in force
   std::string master_dir_;
   std::vector<std::string> include_paths_;
-  std::vector<std::string> stack_;
+  std::vector<FileId> stack_;                                  ///< files being read (include chain)
+  std::unordered_map<FileId, std::uint64_t, FileIdHash> reads_;  ///< include reads per file
   std::unordered_map<std::string, std::uint32_t> file_ids_;
   std::unordered_map<std::string, Parameter> global_;
   std::unordered_map<std::string, std::string> spelling_;

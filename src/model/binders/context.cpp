@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "keyword/limits.hpp"
 #include "model/binders/binder.hpp"
 
 namespace pontoon::model::detail {
@@ -257,7 +259,8 @@ Id BuildContext::next_generated_id() {
     Id hi = 0;
     for (const auto* ids : {&m.nodes.id, &m.solids.id, &m.shells.id, &m.sph.id})
       for (Id id : *ids) hi = std::max(hi, id);
-    generated_next = hi + 1;
+    // No ID is free after the largest one: generators check the room left (generated_room()).
+    generated_next = hi == std::numeric_limits<Id>::max() ? hi : hi + 1;
   }
   return generated_next;
 }
@@ -268,12 +271,13 @@ void BuildContext::build_node_lookup() {
   node_table_.clear();
   if (ids.empty()) return;
   auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
-  const Id span = *hi - *lo + 1;
-  if (span <= 0 || span > static_cast<Id>(4 * ids.size() + 1024)) return;
+  // Span in unsigned arithmetic: IDs near the ends of the 64-bit range must not overflow.
+  const std::uint64_t span = keyword::id_span(*lo, *hi);
+  if (span >= 4 * static_cast<std::uint64_t>(ids.size()) + 1024) return;
   node_lo_ = *lo;
-  node_table_.assign(static_cast<std::size_t>(span), kInvalidIndex);
+  node_table_.assign(static_cast<std::size_t>(span + 1), kInvalidIndex);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    Index& slot = node_table_[static_cast<std::size_t>(ids[i] - node_lo_)];
+    Index& slot = node_table_[static_cast<std::size_t>(keyword::id_span(node_lo_, ids[i]))];
     if (slot == kInvalidIndex) slot = static_cast<Index>(i);  // first definition wins (as IdMap)
   }
   node_table_ok_ = true;
@@ -281,8 +285,9 @@ void BuildContext::build_node_lookup() {
 
 Index BuildContext::node(Id id) const {
   if (node_table_ok_) {
-    const Id k = id - node_lo_;
-    if (k < 0 || k >= static_cast<Id>(node_table_.size())) return kInvalidIndex;
+    // Unsigned: an ID below node_lo_ wraps to a large offset and falls outside the table.
+    const std::uint64_t k = keyword::id_span(node_lo_, id);
+    if (k >= node_table_.size()) return kInvalidIndex;
     return node_table_[static_cast<std::size_t>(k)];
   }
   return m.nodes.index.find(id);
@@ -322,10 +327,13 @@ Index BuildContext::ref(Space s, Id id, const Record& rec, std::uint32_t line, s
   const std::string sep = subject.empty() ? "" : subject + ": ";
   if (auto pool = foreign.find(space_pool(s)); pool != foreign.end()) {
     if (auto f = pool->second.find(id); f != pool->second.end()) {
+      const Record& def = *f->second;
+      // Name the keyword and where it is, so that the reason is not hidden behind "not defined".
+      const std::string what = def.schema ? "which is read but not simulated" : "which is not a known keyword";
       if (!foreign_warned.insert({static_cast<int>(s), id}).second) return kInvalidIndex;
       ignored(rec, line, std::string(field),
-              fmt::format("{}{} = {}: {} {} is defined by {}, which is read but not simulated", sep, field, id,
-                          space_name(s), id, f->second->keyword()));
+              fmt::format("{}{} = {}: {} {} is defined by {} at {}:{}, {}: {} {} is not supported", sep, field, id,
+                          space_name(s), id, def.keyword(), deck.file(def.file), def.line, what, space_name(s), id));
       return kInvalidIndex;
     }
   }
