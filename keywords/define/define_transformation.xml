@@ -1,4 +1,4 @@
-<keyword name="*DEFINE_TRANSFORMATION" support="parsed" id_pool="transformation">
+<keyword name="*DEFINE_TRANSFORMATION" support="simulated" id_pool="transformation">
   <doc>Transformation for *INCLUDE_TRANSFORM: a sequence of operations (SCALE, ROTATE, TRANSL, ...), one per line.</doc>
   <option name="TITLE">
     <card name="title" fixed_width="true">

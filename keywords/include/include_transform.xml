@@ -1,4 +1,4 @@
-<keyword name="*INCLUDE_TRANSFORM" support="parsed">
+<keyword name="*INCLUDE_TRANSFORM" support="simulated">
   <doc>Include file with ID offsets (nodes, elements, parts, materials, sets, functions/curves, other defines, the rest), title prefix/suffix, unit factors and a *DEFINE_TRANSFORMATION ID.</doc>
   <card name="file" fixed_width="true">
     <field name="FILENAME" type="string" width="80" required="true"/>

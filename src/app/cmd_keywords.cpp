@@ -20,11 +20,6 @@
 namespace pontoon::app {
 namespace {
 
-bool structural(const std::string& kw) {
-  for (const char* p : {"*KEYWORD", "*TITLE", "*PARAMETER", "*INCLUDE", "*COMMENT", "*END"})
-    if (kw.rfind(p, 0) == 0) return true;
-  return false;
-}
 
 /// First sentence of a doc string, on one line, with table pipes escaped.
 std::string summary(const std::string& doc) {
@@ -92,7 +87,7 @@ int cmd_keywords(int argc, char** argv) {
       known.insert(k->name);
       for (const auto& a : k->aliases) known.insert(a);
       for (const auto& o : k->options) known.insert(k->name + "_" + o.name);
-      if (k->support != keyword::Support::Simulated || structural(k->name)) continue;
+      if (k->support != keyword::Support::Simulated || model::structural(k->name)) continue;
       bool has = bound.count(k->name) != 0;
       for (const auto& a : k->aliases) has = has || bound.count(a) != 0;
       if (!has) {

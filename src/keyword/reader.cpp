@@ -647,12 +647,12 @@ class Reader {
     t.fctlen = fct("FCTLEN");
     for (const char* f : {"PREFIX", "SUFFIX"})
       if (!text(get(rec, f)).empty())
-        diag_.warning(loc(ctx, blk.line), blk.written, f, fmt::format("field {}: titles are not changed ({} is not applied)", f, f));
+        diag_.ignored(loc(ctx, blk.line), blk.written, f, fmt::format("field {}: titles are not changed ({} is not applied)", f, f));
     if (std::string tem = text(get(rec, "FCTTEM")); !tem.empty() && tem != "1.0" && tem != "1" && tem != "0")
-      diag_.warning(loc(ctx, blk.line), blk.written, "FCTTEM",
+      diag_.ignored(loc(ctx, blk.line), blk.written, "FCTTEM",
                     fmt::format("field FCTTEM: temperature conversion '{}' is not applied (no temperature is simulated)", tem));
     if (num(get(rec, "INCOUT1"), 0) == 1)
-      diag_.warning(loc(ctx, blk.line), blk.written, "INCOUT1", "field INCOUT1: DYNA.INC (the transformed data) is not written");
+      diag_.ignored(loc(ctx, blk.line), blk.written, "INCOUT1", "field INCOUT1: DYNA.INC (the transformed data) is not written");
     std::uint32_t tran_line = blk.line;
     const double tranid = num(get(rec, "TRANID", &tran_line), 0);
     if (tranid != 0 && !transformation(static_cast<std::int64_t>(tranid), t, loc(ctx, tran_line), blk.written)) ok = false;

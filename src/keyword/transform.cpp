@@ -124,7 +124,7 @@ void apply_include_transform(Deck& deck, std::size_t first, const IncludeTransfo
   std::set<std::string> told;
   auto tell = [&](const Record& rec, const std::string& what) {
     if (!told.insert(rec.keyword() + what).second) return;
-    diag.warning(t.where, "*INCLUDE_TRANSFORM", "",
+    diag.ignored(t.where, "*INCLUDE_TRANSFORM", "",
                  fmt::format("{} (first at {}:{}) {}", rec.keyword(), deck.file(rec.file), rec.line, what));
   };
   for (std::size_t r = first; r < deck.records.size(); ++r) {

@@ -127,13 +127,6 @@ const std::unordered_map<std::string_view, Binder>& table() {
   return t;
 }
 
-/// Keywords the reader handles itself (structure, parameters, includes): never "not simulated".
-bool structural(const std::string& kw) {
-  static const char* prefixes[] = {"*KEYWORD", "*TITLE", "*PARAMETER", "*INCLUDE", "*COMMENT", "*END"};
-  for (const char* p : prefixes)
-    if (kw.rfind(p, 0) == 0) return true;
-  return false;
-}
 
 /// Data rows of a block whose first field is an ID of `pool` (for keywords without a binder).
 void register_foreign(BuildContext& ctx, const Record& rec) {
@@ -307,6 +300,14 @@ std::vector<std::string> bound_keywords() {
 }  // namespace detail
 
 std::vector<std::string> bound_keywords() { return detail::bound_keywords(); }
+
+bool structural(const std::string& kw) {
+  static const char* prefixes[] = {"*KEYWORD", "*TITLE", "*PARAMETER", "*INCLUDE", "*COMMENT", "*END",
+                                   "*DEFINE_TRANSFORMATION"};
+  for (const char* p : prefixes)
+    if (kw.rfind(p, 0) == 0) return true;
+  return false;
+}
 
 const char* section_keyword(const Section& s) {
   if (s.id < 0) return "*PART_COMPOSITE";

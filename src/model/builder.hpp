@@ -20,6 +20,9 @@ Model build_model(const keyword::Deck& deck, Diagnostics& diag);
 
 /// Canonical keyword names that have a binder (the keywords the model gives a meaning to).
 std::vector<std::string> bound_keywords();
+/// Keywords the reader acts on itself (structure, parameters, includes and their
+/// transformations): they have no binder and are never "not simulated".
+bool structural(const std::string& kw);
 
 /// Human-readable names for summaries ("*SECTION_SPH", "*MAT_NULL", "*EOS_GRUNEISEN").
 const char* section_keyword(const Section& s);

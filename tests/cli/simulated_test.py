@@ -428,6 +428,15 @@ def build_table():
           "inc.k found through the search path sub/", kind="check")
     entry("*INCLUDE_PATH_RELATIVE", incp, incp.sub("*TITLE", kw("*INCLUDE_PATH_RELATIVE", "sub") + "*TITLE"),
           checked("counts.nodes"), "inc.k found through the relative search path sub/", kind="check")
+    clash = c.with_files(**{"clash.k": "*KEYWORD\n*NODE\n1,5.0,5.0,5.0\n*END\n"})
+    it = lambda idnoff, tranid: kw("*INCLUDE_TRANSFORM", "clash.k", (idnoff,), (0,), (1.0, 1.0, 1.0), (tranid,))
+    entry("*INCLUDE_TRANSFORM", clash.add(it(0, 0)), clash.add(it(1000, 0)), checked("counts.nodes"),
+          "IDNOFF 0 -> 1000: node 1 of the included file no longer clashes with node 1", kind="check")
+    # The geometry a transformation gives is checked in test_model (IncludeTransform.*); here: the
+    # definition is what TRANID uses (an undefined TRANID is an error).
+    entry("*DEFINE_TRANSFORMATION", clash.add(it(1000, 5)),
+          clash.add(kw("*DEFINE_TRANSFORMATION", (5,), ("TRANSL", 1.0, 0.0, 0.0)), it(1000, 5)),
+          checked("counts.nodes"), "TRANID 5 undefined -> defined as a translation", kind="check")
 
     # --- mesh, parts, sections, materials, EOS (elastic cube)
     entry("*NODE", c, c.sub("27,1.0,1.0,1.0", "27,1.0,1.0,1.1"), positions, "node 27 moved up by 0.1")
