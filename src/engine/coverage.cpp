@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <set>
+#include <string>
+
 #include "model/builder.hpp"
 #include "model/model.hpp"
 
@@ -50,13 +53,19 @@ void report_unsimulated(const model::Model& m, const state::StageRegistry& regis
     if (p.material < 0) continue;
     diag.ignored(p.loc, p.composite ? "*PART_COMPOSITE" : "*PART", "MID", part_reason(m, p));
   }
+  // A contact keyword that is not simulated at all has been reported by the builder already
+  // (once per keyword); only contacts of a simulated keyword that no stage takes are named here.
+  std::set<std::string> said;
+  for (const auto& d : diag.items())
+    if (d.ignored) said.insert(d.keyword);
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     if (c.contact[i]) continue;
     const model::Contact& k = m.contacts[i];
+    if (said.count(contact_keyword(k.kind))) continue;
     const std::string who = k.id ? fmt::format("contact {}", k.id) : fmt::format("contact #{}", i + 1);
     diag.ignored(k.loc, contact_keyword(k.kind), "",
-                 fmt::format("{} is not simulated: only *CONTACT_AUTOMATIC_NODES_TO_SURFACE with SPH particles on "
-                             "the SURFA side against structure segments is (docs/contact.md)",
+                 fmt::format("{} is not simulated: a nodes-to-surface contact acts only with SPH particles on the "
+                             "SURFA side against structure segments (docs/contact.md)",
                              who));
   }
 }

@@ -113,6 +113,42 @@ def case_usage(exe, data):
     expect(rc == 0 and "*SECTION_SPH" in out and "simulated" in out, "keywords listing")
 
 
+def case_ignored(exe, data):
+    """Inputs the engine does not act on: listed by check, refused by run without --allow-ignored."""
+    deck = os.path.join(data, "ignored.k")
+    rc, out, err = run(exe, "check", deck)
+    print(out, err)
+    expect(rc == 0, f"check ignored.k: exit {rc}, expected 0 (the model is valid)")
+    expect("OK: the model is valid" not in out, "check must not say OK when inputs are ignored")
+    expect("valid, but 3 input(s) are ignored" in out, "check summary line names the ignored inputs")
+    expect("ignored.k:10: SPHKERN = 2 is read but not simulated (simulated: 0, 1)" in out, "SPHKERN line")
+    expect("*CONTACT_TIED_NODES_TO_SURFACE is read but not simulated" in out, "tied contact line")
+    expect("part 2: deformable shell elements (*MAT_ELASTIC) are not simulated" in out, "deformable shell line")
+    rc, out, err = run(exe, "check", deck, "--json")
+    j = json.loads(out)
+    expect(rc == 0 and j["ok"] is True, "check --json: ok")
+    expect(len(j["ignored"]) == 3, f"check --json: 3 ignored inputs, got {len(j['ignored'])}")
+    for d in j["ignored"]:
+        expect(set(d) == DIAG_KEYS, f"ignored entry keys {sorted(d)}")
+    expect({d["field"] for d in j["ignored"]} == {"SPHKERN", "", "MID"}, "ignored fields")
+    rc, out, err = run(exe, "check", deck, "--strict")
+    expect(rc == 2, f"check --strict: exit {rc}, expected 2")
+    with tempfile.TemporaryDirectory() as tmp:
+        rc, out, err = run(exe, "run", deck, "-o", tmp, "--quiet")
+        print(out, err)
+        expect(rc == 2, f"run without --allow-ignored: exit {rc}, expected 2")
+        expect("3 input(s) in" in err and "are read but not simulated" in err, "run names the count")
+        expect("SPHKERN = 2" in err and "pass --allow-ignored" in err, "run lists the inputs and the way out")
+        expect(not os.path.exists(os.path.join(tmp, "glstat")), "a refused run writes no output")
+        rc, out, err = run(exe, "run", deck, "-o", tmp, "--quiet", "--allow-ignored", "--threads", "1")
+        print(out, err)
+        expect(rc == 0, f"run --allow-ignored: exit {rc}, expected 0")
+        expect("--allow-ignored: 3 input(s) are read but not simulated" in out, "run prints the list first")
+        with open(os.path.join(tmp, "d3hsp"), encoding="utf-8", errors="replace") as f:
+            log = f.read()
+        expect("ignored inputs (--allow-ignored): 3 input(s)" in log and "SPHKERN = 2" in log, "d3hsp lists them")
+
+
 CASES = {k[5:]: v for k, v in globals().items() if k.startswith("case_")}
 
 if __name__ == "__main__":

@@ -415,10 +415,11 @@ def build_table():
           c.sub("*TITLE", kw("*PARAMETER_EXPRESSION", "R tend    0.05") + "*TITLE").sub("*CONTROL_TERMINATION\n0.05", "*CONTROL_TERMINATION\n&tend"),
           c.sub("*TITLE", kw("*PARAMETER_EXPRESSION", "R tend    0.04*2.0") + "*TITLE").sub("*CONTROL_TERMINATION\n0.05", "*CONTROL_TERMINATION\n&tend"),
           checked("end_time"), "tend = 0.05 -> 0.04*2.0", kind="check")
-    dup = c.sub("*TITLE", kw("*PARAMETER", ("R tend", 0.05)) + kw("*PARAMETER", ("R tend", 0.08)) + "*TITLE").sub(
+    # DFLAG acts on the definitions that follow it.
+    dup = lambda dflag: c.sub("*TITLE", kw("*PARAMETER_DUPLICATION", (dflag,)) + kw("*PARAMETER", ("R tend", 0.05))
+                              + kw("*PARAMETER", ("R tend", 0.08)) + "*TITLE").sub(
         "*CONTROL_TERMINATION\n0.05", "*CONTROL_TERMINATION\n&tend")
-    entry("*PARAMETER_DUPLICATION", dup.sub("*TITLE", kw("*PARAMETER_DUPLICATION", (1,)) + "*TITLE"),
-          dup.sub("*TITLE", kw("*PARAMETER_DUPLICATION", (2,)) + "*TITLE"), checked("end_time"),
+    entry("*PARAMETER_DUPLICATION", dup(1), dup(2), checked("end_time"),
           "tend defined twice (0.05, then 0.08); DFLAG 1 (keep first) -> 2 (keep last)", kind="check")
     inc = c.with_files(**{"inc.k": "*KEYWORD\n*NODE\n99,5.0,5.0,5.0\n*END\n"})
     entry("*INCLUDE", inc, inc.add(kw("*INCLUDE", "inc.k")), checked("counts.nodes"),
@@ -621,7 +622,6 @@ def build_table():
         "*CONTROL_OUTPUT": "the binder stores NPOPT..IFLUSH in Model::output_control; nothing reads them",
         "*CONTROL_SHELL": "the binder stores Model::shell_control; nothing reads it (rigid shells only)",
         "*CONTROL_ENERGY": "the binder stores Model::energy; nothing reads it (glstat is the same)",
-        "*PARAMETER_DUPLICATION": "the reader keeps the block and does nothing with DFLAG (reader.cpp)",
         "*MAT_ENHANCED_COMPOSITE_DAMAGE": "deformable shells get no mass and no force: the plate's node 105 stays at rest",
         "*PART_COMPOSITE": "deformable shells get no mass and no force: the plate's node 105 stays at rest",
         "*ELEMENT_SHELL_COMPOSITE": "deformable shells get no mass and no force: the plate's node 105 stays at rest",
