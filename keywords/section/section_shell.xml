@@ -8,26 +8,26 @@
   <option name="MISC"/>
   <card name="1">
     <field name="SECID" type="int" width="10" required="true"/>
-    <field name="ELFORM" type="int" width="10" default="2"/>
-    <field name="SHRF" type="real" width="10" default="1.0"/>
-    <field name="NIP" type="real" width="10" default="2.0" doc="integer count; blank or 0 means 2 (real-typed as in the LS-DYNA manual)"/>
-    <field name="PROPT" type="real" width="10" default="1.0"/>
-    <field name="QR/IRID" type="real" width="10" default="0.0"/>
-    <field name="ICOMP" type="int" width="10" default="0" allowed="0 1"/>
-    <field name="SETYP" type="int" width="10" default="1" allowed="0 1 2 3"/>
+    <field name="ELFORM" type="int" width="10" default="2" doc="only rigid shells are simulated (deformable shell parts are ignored inputs), where every value gives the same result"/>
+    <field name="SHRF" type="real" width="10" default="1.0" doc="no effect on rigid shells, the only shells simulated"/>
+    <field name="NIP" type="real" width="10" default="2.0" doc="integer count; blank or 0 means 2 (real-typed as in the LS-DYNA manual); no effect on rigid shells, the only shells simulated"/>
+    <field name="PROPT" type="real" width="10" default="1.0" doc="no effect on rigid shells"/>
+    <field name="QR/IRID" type="real" width="10" default="0.0" doc="no effect on rigid shells"/>
+    <field name="ICOMP" type="int" width="10" default="0" allowed="0 1" doc="no effect on rigid shells"/>
+    <field name="SETYP" type="int" width="10" default="1" allowed="0 1 2 3" doc="no effect on rigid shells"/>
   </card>
   <card name="2">
     <field name="T1" type="real" width="10" default="0.0"/>
     <field name="T2" type="real" width="10" default="0.0"/>
     <field name="T3" type="real" width="10" default="0.0"/>
     <field name="T4" type="real" width="10" default="0.0"/>
-    <field name="NLOC" type="real" width="10" default="0.0"/>
-    <field name="MAREA" type="real" width="10" default="0.0"/>
-    <field name="IDOF" type="real" width="10" default="0.0"/>
-    <field name="EDGSET" type="int" width="10" default="0"/>
+    <field name="NLOC" type="real" width="10" default="0.0" support="ignored" doc="reference-surface offset: the shell midsurface is used"/>
+    <field name="MAREA" type="real" width="10" default="0.0" support="ignored" doc="non-structural mass is not added"/>
+    <field name="IDOF" type="real" width="10" default="0.0" support="ignored"/>
+    <field name="EDGSET" type="int" width="10" default="0" support="ignored"/>
   </card>
   <card name="misc" when="OPTION(MISC)">
-    <field name="THKSCL" type="real" width="10" default="1.0"/>
+    <field name="THKSCL" type="real" width="10" default="1.0" support="ignored"/>
   </card>
   <card name="angles1" when="ICOMP == 1">
     <field name="B1" type="real" width="10"/>

@@ -5,16 +5,16 @@
       <field name="TITLE" type="string" width="80"/>
     </card>
   </option>
-  <option name="EFG"/>
-  <option name="SPG"/>
-  <option name="MISC"/>
+  <option name="EFG" support="ignored"/>
+  <option name="SPG" support="ignored"/>
+  <option name="MISC" support="ignored"/>
   <card name="1">
     <field name="SECID" type="int" width="10" required="true"/>
-    <field name="ELFORM" type="int" width="10" default="1"/>
-    <field name="AET" type="int" width="10" default="0"/>
+    <field name="ELFORM" type="int" width="10" default="1" doc="deformable solids: 1 and 2 (any other value is an error); rigid solids: every value gives the same result"/>
+    <field name="AET" type="int" width="10" default="0" support="ignored"/>
     <unused width="30"/>
-    <field name="COHOFF" type="real" width="10"/>
-    <field name="GASKETT" type="real" width="10"/>
+    <field name="COHOFF" type="real" width="10" support="ignored"/>
+    <field name="GASKETT" type="real" width="10" support="ignored"/>
   </card>
   <card name="user" when="ELFORM in (101, 102, 103, 104, 105)">
     <field name="NIP" type="int" width="10" default="0"/>
