@@ -6,15 +6,15 @@
       <field name="TITLE" type="string" width="80"/>
     </card>
   </option>
-  <option name="FLUID"/>
+  <option name="FLUID" support="ignored"/>
   <card name="1">
     <field name="MID" type="int" width="10" required="true"/>
     <field name="RO" type="real" width="10" required="true"/>
     <field name="E" type="real" width="10"/>
     <field name="PR" type="real" width="10"/>
-    <field name="DA" type="real" width="10"/>
-    <field name="DB" type="real" width="10"/>
-    <field name="K" type="real" width="10" doc="not used"/>
+    <field name="DA" type="real" width="10" doc="beam damping: no effect on the solids and SPH particles simulated"/>
+    <field name="DB" type="real" width="10" doc="beam damping: no effect on the solids and SPH particles simulated"/>
+    <field name="K" type="real" width="10" doc="not used (every value gives the same result)"/>
   </card>
   <card name="efunc" when="E &lt; 0">
     <field name="EFUNC" type="string" width="10" default="P"/>
@@ -22,7 +22,7 @@
     <field name="ITERLM" type="int" width="10" default="3"/>
   </card>
   <card name="fluid" when="OPTION(FLUID)">
-    <field name="VC" type="real" width="10"/>
-    <field name="CP" type="real" width="10" default="1.0e20"/>
+    <field name="VC" type="real" width="10" support="ignored"/>
+    <field name="CP" type="real" width="10" default="1.0e20" support="ignored"/>
   </card>
 </keyword>

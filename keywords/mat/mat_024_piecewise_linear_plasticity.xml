@@ -21,9 +21,9 @@
     <field name="P" type="real" width="10" default="0.0"/>
     <field name="LCSS" type="int" width="10" default="0"/>
     <field name="LCSR" type="int" width="10" default="0"/>
-    <field name="VP" type="real" width="10" default="0.0"/>
+    <field name="VP" type="real" width="10" default="0.0" simulated="0 1" doc="0 scales the yield stress, 1 viscoplastic; -1 is not simulated"/>
     <unused width="10"/>
-    <field name="RFILTF" type="real" width="10"/>
+    <field name="RFILTF" type="real" width="10" support="ignored"/>
   </card>
   <card name="3" optional="true">
     <field name="EPS1" type="real" width="10"/>

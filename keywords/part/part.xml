@@ -12,9 +12,9 @@
       <field name="MID" type="int" width="10" required="true"/>
       <field name="EOSID" type="int" width="10" default="0"/>
       <field name="HGID" type="int" width="10" default="0"/>
-      <field name="GRAV" type="int" width="10" default="0" allowed="0 1"/>
-      <field name="ADPOPT" type="int" width="10"/>
-      <field name="TMID" type="int" width="10" default="0"/>
+      <field name="GRAV" type="int" width="10" default="0" allowed="0 1" support="ignored" doc="gravity initialisation flag (not simulated)"/>
+      <field name="ADPOPT" type="int" width="10" support="ignored" doc="adaptive remeshing (not simulated)"/>
+      <field name="TMID" type="int" width="10" default="0" support="ignored" doc="thermal material: thermal analysis is not simulated"/>
     </card>
     <card name="inertia1" when="OPTION(INERTIA)">
       <field name="XC" type="real" width="10"/>

@@ -186,6 +186,10 @@ void bind_mat_rigid(BuildContext& ctx, const Record& rec) {
       ctx.error(rec, r.line("CMO"), "CMO", fmt::format("material {}: CMO = {} must be 0, +-1 or +-2", r.i("MID"), p.cmo));
     if (p.cmo > 0 && (p.con1 < 0 || p.con1 > 7 || p.con2 < 0 || p.con2 > 7))
       ctx.error(rec, r.line("CON1"), "CON1", fmt::format("material {}: CON1/CON2 must be constraint codes 0..7", r.i("MID")));
+    if (p.cmo < 0 && p.con1 != 0)
+      ctx.ignored(rec, r.line("CON1"), "CON1",
+                  fmt::format("material {}: CMO = -1 with a local coordinate system CON1 = {} is not simulated (the CON2 mask "
+                              "acts on the global axes)", r.i("MID"), p.con1));
   }
   Material m;
   m.params = p;
