@@ -3,7 +3,7 @@
   <option name="THICKNESS"/>
   <option name="BETA"/>
   <option name="MCID"/>
-  <option name="OFFSET"/>
+  <option name="OFFSET" support="ignored"/>
   <repeat name="elements">
     <card name="element">
       <field name="EID" type="int" width="8" required="true"/>
@@ -12,27 +12,27 @@
       <field name="N2" type="int" width="8"/>
       <field name="N3" type="int" width="8"/>
       <field name="N4" type="int" width="8"/>
-      <field name="N5" type="int" width="8"/>
-      <field name="N6" type="int" width="8"/>
-      <field name="N7" type="int" width="8"/>
-      <field name="N8" type="int" width="8"/>
+      <field name="N5" type="int" width="8" support="ignored" doc="8-node shells are not simulated"/>
+      <field name="N6" type="int" width="8" support="ignored"/>
+      <field name="N7" type="int" width="8" support="ignored"/>
+      <field name="N8" type="int" width="8" support="ignored"/>
     </card>
     <card name="thickness" when="(OPTION(THICKNESS) or OPTION(BETA)) and not OPTION(MCID)">
       <field name="THIC1" type="real" width="16"/>
       <field name="THIC2" type="real" width="16"/>
       <field name="THIC3" type="real" width="16"/>
       <field name="THIC4" type="real" width="16"/>
-      <field name="BETA" type="real" width="16"/>
+      <field name="BETA" type="real" width="16" doc="material angle: no effect on rigid shells, the only shells simulated"/>
     </card>
     <card name="thickness_mcid" when="OPTION(MCID)">
       <field name="THIC1" type="real" width="16"/>
       <field name="THIC2" type="real" width="16"/>
       <field name="THIC3" type="real" width="16"/>
       <field name="THIC4" type="real" width="16"/>
-      <field name="MCID" type="int" width="16"/>
+      <field name="MCID" type="int" width="16" doc="material coordinate system: no effect on rigid shells, the only shells simulated"/>
     </card>
     <card name="offset" when="OPTION(OFFSET)">
-      <field name="OFFSET" type="real" width="16"/>
+      <field name="OFFSET" type="real" width="16" support="ignored"/>
     </card>
   </repeat>
 </keyword>

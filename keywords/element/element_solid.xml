@@ -15,7 +15,7 @@
       <field name="N8" type="int" width="8"/>
     </card>
     <card name="ortho_a" when="OPTION(ORTHO)">
-      <field name="A1" type="real" width="16"/>
+      <field name="A1" type="real" width="16" doc="material directions: no effect on the isotropic solid materials simulated"/>
       <field name="A2" type="real" width="16"/>
       <field name="A3" type="real" width="16"/>
     </card>
