@@ -8,8 +8,8 @@
     </card>
     <card name="1">
       <field name="PID" type="int" width="10" required="true"/>
-      <field name="DOF" type="int" width="10" default="0"/>
-      <field name="VAD" type="int" width="10" default="0" allowed="0 1 2 3 4"/>
+      <field name="DOF" type="int" width="10" default="0" simulated="1 2 3 4 5 6 7 8" doc="1-3 translations, 4 along VID, 5-7 rotations, 8 rotation about VID; -4, -8 and 9-12 are not simulated"/>
+      <field name="VAD" type="int" width="10" default="0" allowed="0 1 2 3 4" simulated="0 1 2" doc="0 velocity, 1 acceleration, 2 displacement (translations only); 3 and 4 are not simulated"/>
       <field name="LCID" type="int" width="10"/>
       <field name="SF" type="real" width="10" default="1.0"/>
       <field name="VID" type="int" width="10" default="0"/>

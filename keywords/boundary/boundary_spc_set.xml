@@ -14,9 +14,9 @@
       <field name="DOFX" type="int" width="10" default="0" allowed="0 1"/>
       <field name="DOFY" type="int" width="10" default="0" allowed="0 1"/>
       <field name="DOFZ" type="int" width="10" default="0" allowed="0 1"/>
-      <field name="DOFRX" type="int" width="10" default="0" allowed="0 1"/>
-      <field name="DOFRY" type="int" width="10" default="0" allowed="0 1"/>
-      <field name="DOFRZ" type="int" width="10" default="0" allowed="0 1"/>
+      <field name="DOFRX" type="int" width="10" default="0" allowed="0 1" doc="the simulated nodes carry translations only: no effect"/>
+      <field name="DOFRY" type="int" width="10" default="0" allowed="0 1" doc="no effect (translations only)"/>
+      <field name="DOFRZ" type="int" width="10" default="0" allowed="0 1" doc="no effect (translations only)"/>
     </card>
     <card name="birth_death" when="OPTION(BIRTH_DEATH)">
       <field name="BIRTH" type="real" width="10" default="0.0"/>

@@ -105,6 +105,9 @@ void bind_motion(BuildContext& ctx, const Record& rec, MotionTarget target) {
       check_nodal_motion(ctx, rec, r, pm);
     if (pm.vad < 0 || pm.vad > 4)
       ctx.error(rec, r.line("VAD"), "VAD", fmt::format("VAD = {} must be 0 (velocity), 1 (acceleration), 2 (displacement), 3 or 4", pm.vad));
+    if (target == MotionTarget::RigidPart && pm.vad == 2 && adof >= 5 && adof <= 8)
+      ctx.ignored(rec, r.line("VAD"), "VAD",
+                  fmt::format("VAD = 2 (displacement) with the rotational DOF = {} is not simulated for rigid bodies", pm.dof));
     if (pm.birth > pm.death)
       ctx.error(rec, r.line("BIRTH"), "BIRTH", fmt::format("BIRTH = {} is after DEATH = {}", pm.birth, pm.death));
     const Id lcid = r.i("LCID"), vid = r.i("VID");
