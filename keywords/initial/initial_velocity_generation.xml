@@ -4,12 +4,12 @@
   <repeat name="generations">
     <card name="1">
       <field name="ID" type="int" width="10" default="0"/>
-      <field name="STYP" type="int" width="10" default="1" allowed="0 1 2 3"/>
+      <field name="STYP" type="int" width="10" default="1" allowed="0 1 2 3" simulated="0 1 2" doc="1 part set, 2 part; 3 (node set) is not simulated"/>
       <field name="OMEGA" type="real" width="10" default="0.0"/>
       <field name="VX" type="real" width="10" default="0.0"/>
       <field name="VY" type="real" width="10" default="0.0"/>
       <field name="VZ" type="real" width="10" default="0.0"/>
-      <field name="IVATN" type="int" width="10" default="0"/>
+      <field name="IVATN" type="int" width="10" default="0" simulated="0" doc="1 (velocities for the slave and extra nodes of rigid bodies) is not simulated"/>
       <field name="ICID" type="int" width="10" default="0"/>
     </card>
     <card name="2">
@@ -19,8 +19,8 @@
       <field name="NX" type="real" width="10" default="0.0"/>
       <field name="NY" type="real" width="10" default="0.0"/>
       <field name="NZ" type="real" width="10" default="0.0"/>
-      <field name="PHASE" type="int" width="10" default="0"/>
-      <field name="IRIGID" type="int" width="10" default="0"/>
+      <field name="PHASE" type="int" width="10" default="0" doc="1 applies the velocities after dynamic relaxation; without dynamic relaxation both values give the same result"/>
+      <field name="IRIGID" type="int" width="10" default="0" doc="which *PART_INERTIA velocities to overwrite: no effect, every rigid body takes its velocity from its nodes"/>
     </card>
   </repeat>
 </keyword>
