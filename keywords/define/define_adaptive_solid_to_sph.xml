@@ -14,6 +14,6 @@
     <field name="ISSPH" type="int" width="10"/>
     <field name="ICPL" type="int" width="10" default="0" allowed="0 1 3"/>
     <field name="IOPT" type="int" width="10" default="0" allowed="0 1 2"/>
-    <field name="CPCD" type="real" width="10"/>
+    <field name="CPCD" type="real" width="10" support="ignored"/>
   </card>
 </keyword>

@@ -20,6 +20,6 @@
     <field name="NZ" type="int" width="10" default="0"/>
     <unused width="10"/>
     <field name="IDSEG" type="int" width="10" default="0"/>
-    <field name="SFSP" type="real" width="10" default="0.0"/>
+    <field name="SFSP" type="real" width="10" default="0.0" support="ignored"/>
   </card>
 </keyword>
