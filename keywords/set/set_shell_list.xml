@@ -9,7 +9,7 @@
   <option name="COLLECT"/>
   <card name="1">
     <field name="SID" type="int" width="10" required="true"/>
-    <field name="DA1" type="real" width="10" default="0.0"/>
+    <field name="DA1" type="real" width="10" default="0.0" doc="attributes DA1-DA4: no simulated keyword reads them, so every value gives the same result"/>
     <field name="DA2" type="real" width="10" default="0.0"/>
     <field name="DA3" type="real" width="10" default="0.0"/>
     <field name="DA4" type="real" width="10" default="0.0"/>
