@@ -2,12 +2,12 @@
   <doc>ASCII/binout element output for *DATABASE_HISTORY_SOLID/SHELL/BEAM elements. OPTION1-OPTION4: extra history variables for solids, shells, thick shells, beams.</doc>
   <card name="1">
     <field name="DT" type="real" width="10" default="0.0" doc="0 means no output"/>
-    <field name="BINARY" type="int" width="10" default="0" allowed="0 1 2 3" doc="0 means the platform default"/>
-    <field name="LCUR" type="int" width="10" default="0"/>
-    <field name="IOOPT" type="int" width="10" default="1" allowed="0 1 2 3" doc="0 means 1"/>
-    <field name="OPTION1" type="int" width="10" default="0"/>
-    <field name="OPTION2" type="int" width="10" default="0"/>
-    <field name="OPTION3" type="int" width="10" default="0"/>
-    <field name="OPTION4" type="int" width="10" default="0"/>
+    <field name="BINARY" type="int" width="10" default="0" allowed="0 1 2 3" doc="1 (or 0) ASCII file, 2 binout.h5 only, 3 both; binout.h5 is always written, so every value is satisfied"/>
+    <field name="LCUR" type="int" width="10" default="0" support="ignored" doc="output interval curve: not simulated (DT is used)"/>
+    <field name="IOOPT" type="int" width="10" default="1" allowed="0 1 2 3" doc="acts with LCUR only (0 means 1)" simulated="0 1"/>
+    <field name="OPTION1" type="int" width="10" default="0" support="ignored" doc="extra history variables are not written"/>
+    <field name="OPTION2" type="int" width="10" default="0" support="ignored"/>
+    <field name="OPTION3" type="int" width="10" default="0" support="ignored"/>
+    <field name="OPTION4" type="int" width="10" default="0" support="ignored"/>
   </card>
 </keyword>
