@@ -7,12 +7,12 @@
   </option>
   <card name="1">
     <field name="HGID" type="int" width="10" required="true"/>
-    <field name="IHQ" type="int" width="10" default="1"/>
+    <field name="IHQ" type="int" width="10" default="1" doc="solids ELFORM 1 take 1-5 (other values are an error); ELFORM 2 needs no hourglass control"/>
     <field name="QM" type="real" width="10" default="0.1"/>
     <field name="IBQ" type="int" width="10" doc="not used"/>
     <field name="Q1" type="real" width="10" default="1.5"/>
     <field name="Q2" type="real" width="10" default="0.06"/>
-    <field name="QB/VDC" type="real" width="10" default="0.1"/>
-    <field name="QW" type="real" width="10" default="0.1"/>
+    <field name="QB/VDC" type="real" width="10" default="0.1" doc="shell bending hourglass coefficient: no effect on the rigid shells and the solids simulated"/>
+    <field name="QW" type="real" width="10" default="0.1" doc="shell warping hourglass coefficient: no effect on the rigid shells and the solids simulated"/>
   </card>
 </keyword>

@@ -7,7 +7,7 @@
       <field name="Y" type="real" width="16" default="0.0"/>
       <field name="Z" type="real" width="16" default="0.0"/>
       <field name="TC" type="int" width="8" default="0" allowed="0 1 2 3 4 5 6 7"/>
-      <field name="RC" type="int" width="8" default="0" allowed="0 1 2 3 4 5 6 7"/>
+      <field name="RC" type="int" width="8" default="0" allowed="0 1 2 3 4 5 6 7" doc="rotational constraints: the simulated nodes carry translations only, so every value gives the same result"/>
     </card>
   </repeat>
 </keyword>
