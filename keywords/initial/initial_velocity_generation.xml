@@ -4,7 +4,7 @@
   <repeat name="generations">
     <card name="1">
       <field name="ID" type="int" width="10" default="0"/>
-      <field name="STYP" type="int" width="10" default="1" allowed="0 1 2 3" simulated="0 1 2" doc="1 part set, 2 part; 3 (node set) is not simulated"/>
+      <field name="STYP" type="int" width="10" default="1" allowed="0 1 2 3" doc="1 part set, 2 part, 3 node set"/>
       <field name="OMEGA" type="real" width="10" default="0.0"/>
       <field name="VX" type="real" width="10" default="0.0"/>
       <field name="VY" type="real" width="10" default="0.0"/>

@@ -68,6 +68,8 @@ void apply_initial_velocities(const model::Model& m, state::NodeState& n) {
     if (g.target < 0) {
       nodes.resize(nn);
       for (std::size_t i = 0; i < nn; ++i) nodes[i] = static_cast<Index>(i);
+    } else if (g.is_node_set) {
+      nodes = m.node_sets[g.target].nodes;
     } else if (g.is_part_set) {
       for (Index p : m.part_sets[g.target].parts) {
         auto pn = part_nodes(m, p);

@@ -117,6 +117,25 @@ void validate(BuildContext& ctx) {
         part_ignored(ctx, p, "EOSID",
                      fmt::format("part {}: EOS {} is ignored by {} (only *MAT_NULL uses an EOS here)", p.id,
                                  m.eos[p.eos].id, material_keyword(mat.kind)));
+      // Fields that act on one element kind only (docs/keywords.md notes them).
+      if (kind == 1 && mat.kind == MaterialKind::Null && p.eos >= 0) {
+        const Eos& e = m.eos[p.eos];
+        const Real v0 = e.kind == EosKind::Gruneisen ? std::get<kernels::eos::GruneisenParams>(e.params).v0
+                                                     : std::get<kernels::eos::LinearPolynomialParams>(e.params).v0;
+        if (v0 != 1)
+          part_ignored(ctx, p, "EOSID",
+                       fmt::format("part {}: V0 = {} of EOS {} is read but not simulated for solid elements (they start "
+                                   "at V0 = 1; V0 acts on SPH particles)",
+                                   p.id, v0, e.id));
+      }
+      if (kind == 3 && mat.kind == MaterialKind::Null) {
+        const auto& np = std::get<kernels::material::NullParams>(mat.params);
+        if (np.terod != 0 || np.cerod != 0)
+          part_ignored(ctx, p, "MID",
+                       fmt::format("part {}: TEROD/CEROD of *MAT_NULL {} are read but not simulated for SPH particles "
+                                   "(erosion by relative volume acts on solid elements)",
+                                   p.id, mat.id));
+      }
       if (kind == 3 && mat.kind == MaterialKind::CompositeDamage)
         part_error(ctx, p, "MID", fmt::format("part {}: *MAT_ENHANCED_COMPOSITE_DAMAGE is a shell material, not for SPH", p.id));
       if (kind == 3 && mat.kind == MaterialKind::Rigid)

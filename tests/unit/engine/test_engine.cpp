@@ -136,6 +136,29 @@ TEST(Engine, InitialVelocityBoxAndExemptNodes) {
   EXPECT_EQ(outside, 9);   // the x = 0.1 face
 }
 
+TEST(Engine, InitialVelocityGenerationOnANodeSet) {
+  // *INITIAL_VELOCITY_GENERATION STYP 3: the nodes of the set get the velocity, no other node
+  // (the set is the fourth node set, so that its index is not a valid part index).
+  const auto reg = registry();
+  model::Model m = elastic_block(2, 0);
+  m.initial_velocities.clear();
+  for (int k = 0; k < 3; ++k) m.node_sets.push_back(model::NodeSet{});
+  model::NodeSet s;
+  s.id = 9;
+  s.nodes = {1, 4, 7};
+  m.node_sets.push_back(s);
+  model::InitialVelocityGeneration g;
+  g.styp = 3;
+  g.is_node_set = true;
+  g.target = 3;
+  g.v = Vec3(0, 0, -3);
+  m.initial_velocity_generations.push_back(g);
+  engine::Simulation sim(m, reg);
+  const auto& n = sim.state().nodes;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    EXPECT_EQ(n.v[i], (i == 1 || i == 4 || i == 7) ? Vec3(0, 0, -3) : Vec3::Zero()) << i;
+}
+
 TEST(Engine, PrescribedMotionAlongVectorWithoutNormalMotion) {
   // DOF 4 prescribes the velocity component along VID and leaves the rest free; DOF -4 also
   // forbids motion normal to VID. One element whose other nodes carry an initial velocity

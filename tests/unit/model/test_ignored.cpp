@@ -16,10 +16,9 @@ std::size_t ignored_with(const Built& b, const std::string& field) {
   return n;
 }
 
-std::string sph_deck(const std::string& section_line, const std::string& control = "") {
-  return std::string(kTermination) + control + "*SECTION_SPH" + section_line + R"(
-*MAT_NULL
-1,1000.0
+std::string sph_deck(const std::string& section_line, const std::string& control = "",
+                     const std::string& mat_null = "1,1000.0") {
+  return std::string(kTermination) + control + "*SECTION_SPH" + section_line + "\n*MAT_NULL\n" + mat_null + R"(
 *EOS_GRUNEISEN
 1,1480.0
 *PART
@@ -96,6 +95,38 @@ TEST(ModelIgnored, StrictMakesIgnoredInputsErrors) {
   b.diag.promote_warnings();
   EXPECT_TRUE(b.diag.has_errors());
   EXPECT_EQ(b.diag.ignored_count(), 0u);
+}
+
+TEST(ModelIgnored, FieldsThatActOnOneElementKindOnly) {
+  // V0 of the EOS acts on SPH particles only; TEROD/CEROD of *MAT_NULL on solids only.
+  auto sph = build(sph_deck("\n1", "", "1,1000.0,0.0,0.0,1.2"));
+  ASSERT_FALSE(sph.diag.has_errors()) << sph.messages();
+  EXPECT_NE(sph.find("TEROD/CEROD of *MAT_NULL 1 are read but not simulated for SPH particles"), nullptr)
+      << sph.messages();
+  auto solid = build(std::string(kTermination) + R"(*SECTION_SOLID
+1
+*MAT_NULL
+1,1000.0
+*EOS_LINEAR_POLYNOMIAL
+1,0.0,2.2e9,0.0,0.0,0.0,0.0,0.0
+0.0,1.1
+*PART
+water
+1,1,1,1
+*NODE
+1,0,0,0
+2,1,0,0
+3,1,1,0
+4,0,1,0
+5,0,0,1
+6,1,0,1
+7,1,1,1
+8,0,1,1
+*ELEMENT_SOLID
+1,1,1,2,3,4,5,6,7,8
+)");
+  ASSERT_FALSE(solid.diag.has_errors()) << solid.messages();
+  EXPECT_NE(solid.find("V0 = 1.1 of EOS 1 is read but not simulated for solid elements"), nullptr) << solid.messages();
 }
 
 }  // namespace
