@@ -5,6 +5,8 @@
 /// The engine decides *when* (from the *DATABASE_* intervals) and builds the data; a sink decides
 /// *how* it is written. io/ implements the real sink; NullSink discards everything.
 #pragma once
+#include <string>
+
 #include "state/frame.hpp"
 #include "state/history.hpp"
 
@@ -17,6 +19,8 @@ class OutputSink {
   virtual void write_frame(const state::Frame& frame) = 0;
   /// One history sample; `sample.due` says which files (glstat, matsum, ...) take a record.
   virtual void write_history(const state::HistorySample& sample) = 0;
+  /// A line for the run log (d3hsp), e.g. the settings of the safety checks.
+  virtual void note(const std::string& text) { (void)text; }
   /// Flush and close every file. Called once, also after an error termination or a signal.
   virtual void close() = 0;
 };

@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -118,6 +122,40 @@ void Simulation::compute_energy(Real dt_prev, Real dt) {
   }
   const Real ref = initial_total_ + global_.external_work;
   global_.energy_ratio = ref != 0 ? global_.total / ref : 1.0;
+}
+
+void Simulation::set_energy_bounds(Real min_ratio, Real max_ratio) {
+  min_energy_ratio_ = min_ratio;
+  max_energy_ratio_ = max_ratio;
+}
+
+std::string Simulation::energy_guard_description() const {
+  if (max_energy_ratio_ <= 0 && min_energy_ratio_ <= 0) return " energy guard: off\n";
+  auto bound = [](Real b) { return b > 0 ? fmt::format("{:.4g}", b) : std::string("none"); };
+  return fmt::format(
+      " energy guard: the run stops when 1 + (E_total - E_initial - W_external) / E_scale leaves\n"
+      "   [{}, {}] (checked every cycle from the first; E_scale = max over time of\n"
+      "   E_kinetic + E_internal + ... + |W_external|)\n",
+      bound(min_energy_ratio_), bound(max_energy_ratio_));
+}
+
+std::string Simulation::check_energy() {
+  // Energy removed by erosion left the system; it was not destroyed by the integration.
+  const Real balance = global_.total + global_.eroded_internal;
+  const Real ref = initial_total_ + global_.external_work;
+  energy_scale_ = std::max({energy_scale_, std::abs(balance) + std::abs(global_.external_work), std::abs(ref)});
+  if (!(energy_scale_ > 0)) return {};  // nothing moves, nothing is loaded
+  const Real r = 1 + (balance - ref) / energy_scale_;
+  guard_ratio_ = r;
+  if (!((max_energy_ratio_ > 0 && r > max_energy_ratio_) || (min_energy_ratio_ > 0 && r < min_energy_ratio_)))
+    return {};
+  auto bound = [](Real b) { return b > 0 ? fmt::format("{}", b) : std::string("-"); };
+  return fmt::format(
+      "energy balance {:.4f} left [{}, {}] at cycle {} (t = {:.6e}): total energy {:.6e}, initial {:.6e} + "
+      "external work {:.6e}, scale {:.6e} (glstat ratio {:.4g}); time step controlled by {} {}",
+      r, bound(min_energy_ratio_), bound(max_energy_ratio_), cycle_, time_, balance, initial_total_,
+      global_.external_work, energy_scale_, global_.energy_ratio, last_bound_.kind.empty() ? "stage" : last_bound_.kind,
+      last_bound_.id);
 }
 
 bool Simulation::step(OutputSink* sink) {
@@ -263,6 +301,12 @@ bool Simulation::step(OutputSink* sink) {
     return false;
   }
 
+  if (std::string msg = check_energy(); !msg.empty()) {
+    terminate(Termination::EnergyRatio, std::move(msg));
+    if (sink) write_due_output(*sink, true);
+    return false;
+  }
+
   // Termination at t^n (the state is complete here: x^n, stresses at t^n).
   const auto& term = model_.termination;
   Termination stop = Termination::Running;
@@ -338,13 +382,24 @@ state::Frame Simulation::frame() const {
   return f;
 }
 
+Real next_output_time(Real next, Real interval, Real time, Real eps) {
+  if (next > time + eps) return next;
+  // One state per step, however many intervals the step crossed: the next output time is the
+  // first multiple of the interval after `time` (computed, not stepped to, so that a step of
+  // 1e12 intervals costs nothing).
+  const Real k = std::floor((time + eps) / interval) + 1;
+  Real t = k * interval;
+  if (!(t > time + eps) || !std::isfinite(t)) t = time + std::max(interval, std::abs(time) * 1e-15 + eps);
+  return t;
+}
+
 void Simulation::write_due_output(OutputSink& sink, bool force_all) {
   const Real eps = 1e-9 * std::max(dt_prev_, Real(1e-30));
   std::uint32_t due = 0;
   for (auto& t : history_triggers_) {
     if (force_all || time_ >= t.next - eps) {
       due |= t.file;
-      while (t.next <= time_ + eps) t.next += t.dt;
+      t.next = next_output_time(t.next, t.dt, time_, eps);
     }
   }
   if (due) sink.write_history(sample(due));
@@ -352,7 +407,7 @@ void Simulation::write_due_output(OutputSink& sink, bool force_all) {
   bool frame_due = cycle_ == 0 || force_all;
   if (d3dt > 0 && time_ >= next_d3plot_ - eps) {
     frame_due = true;
-    while (next_d3plot_ <= time_ + eps) next_d3plot_ += d3dt;
+    next_d3plot_ = next_output_time(next_d3plot_, d3dt, time_, eps);
   }
   if (frame_due && last_frame_cycle_ != cycle_) {
     sink.write_frame(frame());
@@ -360,16 +415,74 @@ void Simulation::write_due_output(OutputSink& sink, bool force_all) {
   }
 }
 
+namespace {
+
+/// Ends the process when a stop request is not reached by the loop in time (RunOptions::stop_grace_s).
+class StopWatchdog {
+ public:
+  StopWatchdog(const RunOptions& opt, const std::atomic<std::int64_t>& cycle, const std::atomic<double>& longest_cycle_s)
+      : opt_(opt), cycle_(cycle), longest_(longest_cycle_s) {
+    if (opt.stop && opt.stop_grace_s > 0) thread_ = std::thread([this] { watch(); });
+  }
+  ~StopWatchdog() {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  /// The loop has reached the stop request: it writes the final state however long that takes.
+  void acknowledge() {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      done_ = true;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  void watch() {
+    std::unique_lock<std::mutex> lk(mu_);
+    while (!done_ && !opt_.stop->load(std::memory_order_relaxed))
+      cv_.wait_for(lk, std::chrono::milliseconds(20));
+    if (done_) return;
+    const double grace = std::max(opt_.stop_grace_s, 3 * longest_.load(std::memory_order_relaxed));
+    if (cv_.wait_for(lk, std::chrono::duration<double>(grace), [this] { return done_; })) return;
+    std::fprintf(stderr,
+                 "pontoon: stop requested, but cycle %lld did not finish within %.1f s; exiting without a "
+                 "final state (the states and samples written so far are complete)\n",
+                 static_cast<long long>(cycle_.load()), grace);
+    std::fflush(nullptr);
+    std::_Exit(130);
+  }
+
+  const RunOptions& opt_;
+  const std::atomic<std::int64_t>& cycle_;
+  const std::atomic<double>& longest_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+}  // namespace
+
 RunResult Simulation::run(OutputSink& sink, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  std::atomic<std::int64_t> watched_cycle{cycle_};
+  std::atomic<double> longest_cycle{0};
+  StopWatchdog watchdog(opt, watched_cycle, longest_cycle);
   initialize();
   double next_progress = opt.progress_interval_s;
-  Real max_scale = 0;
+  set_energy_bounds(opt.min_energy_ratio, opt.max_energy_ratio);
+  sink.note(energy_guard_description());
   bool ok = !done_;
   while (ok) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
       // Finish the current state cleanly: write it and stop.
+      watchdog.acknowledge();
       terminate(Termination::Interrupted, fmt::format("interrupted at cycle {} (t = {:.6e})", cycle_, time_));
       std::uint32_t requested = 0;
       for (const auto& t : history_triggers_) requested |= t.file;
@@ -377,23 +490,12 @@ RunResult Simulation::run(OutputSink& sink, const RunOptions& opt) {
       if (last_frame_cycle_ != cycle_) sink.write_frame(frame());
       break;
     }
+    const double c0 = elapsed();
     ok = step(&sink);
+    longest_cycle.store(std::max(longest_cycle.load(std::memory_order_relaxed), elapsed() - c0),
+                        std::memory_order_relaxed);
+    watched_cycle.store(cycle_, std::memory_order_relaxed);
     if (!ok) break;
-    // Energy-ratio safety (only once the energy scale is established).
-    const Real ref = initial_total_ + global_.external_work;
-    max_scale = std::max({max_scale, std::abs(global_.total), std::abs(ref)});
-    if (cycle_ > 20 && ref > 0.05 * max_scale && max_scale > 0 && global_.eroded_internal == 0) {
-      const Real r = global_.energy_ratio;
-      if ((opt.max_energy_ratio > 0 && r > opt.max_energy_ratio) ||
-          (opt.min_energy_ratio > 0 && r < opt.min_energy_ratio)) {
-        terminate(Termination::EnergyRatio,
-                  fmt::format("energy ratio {:.4f} left [{}, {}] at cycle {} (t = {:.6e}); time step controlled by {} {}",
-                              r, opt.min_energy_ratio, opt.max_energy_ratio, cycle_, time_,
-                              last_bound_.kind.empty() ? "stage" : last_bound_.kind, last_bound_.id));
-        write_due_output(sink, true);
-        break;
-      }
-    }
     if (opt.progress_interval_s > 0 && opt.log && elapsed() >= next_progress) {
       next_progress = elapsed() + opt.progress_interval_s;
       const Real end = model_.termination.endtim;

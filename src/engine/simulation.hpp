@@ -35,7 +35,14 @@ struct RunOptions {
   std::FILE* log = nullptr;
   /// Polled every cycle; when it becomes true the run writes a final state and stops.
   const std::atomic<bool>* stop = nullptr;
-  /// Energy-ratio safety bounds (checked once the energy scale is established). 0 disables.
+  /// A stop request that the loop has not reached after max(stop_grace_s, 3 x the longest cycle
+  /// so far) means a cycle is stuck: a watchdog then ends the process with status 130 (every
+  /// state and sample written so far is complete; only the final state is missing). <= 0: no
+  /// watchdog (the request waits for the cycle to end).
+  double stop_grace_s = 1.0;
+  /// Energy guard bounds on 1 + (E_total - E_initial - W_external) / E_scale, checked every cycle
+  /// from the first; E_scale is the largest E_total + |W_external| (and |E_initial + W_external|)
+  /// seen so far, so the guard has a scale as soon as anything moves or is loaded. 0 disables.
   /// Energy creation (ratio > max) is the signature of an instability; energy loss is not
   /// checked by default: kinematic drivers that start impulsively (a prescribed velocity from
   /// rest, a CMO constraint removing an initial velocity) legitimately lower the ratio.
@@ -56,6 +63,11 @@ struct RunResult {
   }
   bool error() const { return !normal(); }
 };
+
+/// The output time that follows an output written at `time`: `next` when it still lies ahead,
+/// else the first multiple of `interval` after `time` (one state per step, however many
+/// intervals the step crossed; computed in O(1) for any jump).
+Real next_output_time(Real next, Real interval, Real time, Real eps);
 
 class Simulation {
  public:
@@ -99,11 +111,21 @@ class Simulation {
   /// End time the loop runs to (ENDTIM), for progress reporting.
   Real end_time() const;
 
+  /// Bounds of the energy guard (RunOptions::min/max_energy_ratio; run() sets them from its
+  /// options, step() alone uses the RunOptions defaults). 0 disables a bound.
+  void set_energy_bounds(Real min_ratio, Real max_ratio);
+  /// The guard and its bounds in words (the d3hsp line).
+  std::string energy_guard_description() const;
+  /// The guarded quantity at the last cycle: 1 + (E_total - E_initial - W_ext) / E_scale.
+  Real energy_balance() const { return guard_ratio_; }
+
  private:
   void compute_energy(Real dt_prev, Real dt);
   void terminate(Termination t, std::string msg);
   void write_due_output(OutputSink& sink, bool force_all);
   std::string find_non_finite() const;
+  /// Energy guard: empty, or the error message when the energy balance left its bounds.
+  std::string check_energy();
 
   const model::Model& model_;
   state::State state_;
@@ -119,6 +141,10 @@ class Simulation {
   Real external_work_ = 0;
   Real initial_total_ = 0;
   bool have_initial_total_ = false;
+  Real energy_scale_ = 0;  ///< max over time of |E_total| + |W_ext| and |E_initial + W_ext|
+  Real guard_ratio_ = 1;
+  Real min_energy_ratio_ = RunOptions{}.min_energy_ratio;
+  Real max_energy_ratio_ = RunOptions{}.max_energy_ratio;
   state::GlobalSummary global_;
   state::DtBound last_bound_;
   RunResult result_;

@@ -39,6 +39,8 @@ void OutputWriter::write_history(const state::HistorySample& sample) {
   h5_->write(sample);
 }
 
+void OutputWriter::note(const std::string& text) { d3hsp_->message(text); }
+
 void OutputWriter::close() {
   if (closed_) return;
   closed_ = true;

@@ -5,7 +5,9 @@
 #include "io/vtk_series.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <system_error>
@@ -203,6 +205,28 @@ std::string xml_escape(const std::string& s) {
   return r;
 }
 
+/// A .vtm of named empty blocks (no data files), with the state's time in its field data.
+void write_empty_multiblock(const state::Frame& f, const fs::path& file) {
+  std::ofstream out(file, std::ios::trunc);
+  char t[64];
+  std::snprintf(t, sizeof t, "%.17g", f.time);
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "  <vtkMultiBlockDataSet>\n";
+  for (std::size_t i = 0; i < f.blocks.size(); ++i)
+    out << "    <DataSet index=\"" << i << "\" name=\"" << xml_escape(f.blocks[i].name) << "\"/>\n";
+  out << "  </vtkMultiBlockDataSet>\n"
+      << "  <FieldData>\n"
+      << "    <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">" << t
+      << "</DataArray>\n"
+      << "    <DataArray type=\"Int64\" Name=\"cycle\" NumberOfTuples=\"1\" format=\"ascii\">" << f.cycle
+      << "</DataArray>\n"
+      << "  </FieldData>\n"
+      << "</VTKFile>\n";
+  out.flush();
+  if (!out) throw Error("d3plot output: cannot write " + file.string() + ": " + std::strerror(errno));
+}
+
 }  // namespace
 
 VtkSeriesWriter::VtkSeriesWriter(fs::path out_dir, std::string base)
@@ -235,8 +259,10 @@ const VtkSeriesWriter::Entry& VtkSeriesWriter::write(const state::Frame& frame) 
 
   if (frame.blocks.size() > 1) multiblock_ = true;
   std::string file;
-  if (!multiblock_ && frame.blocks.size() == 1) {
-    const auto& b = frame.blocks.front();
+  if (!multiblock_ && frame.blocks.size() <= 1) {
+    // No block at all (a deck with nodes and no elements): an empty unstructured grid.
+    const state::FrameBlock none;
+    const auto& b = frame.blocks.empty() ? none : frame.blocks.front();
     auto ds = make_dataset(b, frame);
     if (b.kind == state::FrameBlock::Kind::Points) {
       file = stem + ".vtp";
@@ -258,8 +284,15 @@ const VtkSeriesWriter::Entry& VtkSeriesWriter::write(const state::Frame& frame) 
       mb->GetMetaData(static_cast<unsigned>(i))->Set(vtkCompositeDataSet::NAME(), frame.blocks[i].name.c_str());
     }
     add_time(mb, frame);
-    vtkNew<vtkXMLMultiBlockDataWriter> w;
-    write_with(w, mb, tmp / file);
+    // VTK writes no .vtm when no block has data: the index of empty blocks is written here
+    // instead, in the form VTK's reader takes.
+    const bool any_data = std::any_of(frame.blocks.begin(), frame.blocks.end(),
+                                      [](const state::FrameBlock& b) { return !b.points.empty(); });
+    if (any_data) {
+      vtkNew<vtkXMLMultiBlockDataWriter> w;
+      write_with(w, mb, tmp / file);
+    }
+    if (!fs::exists(tmp / file)) write_empty_multiblock(frame, tmp / file);
     // The pieces live in <stem>/ next to the .vtm, referenced by relative paths.
     if (fs::exists(tmp / stem)) replace(tmp / stem, dir_ / stem);
   }

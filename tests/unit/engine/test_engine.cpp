@@ -2,7 +2,15 @@
 /// @file
 /// @brief Time loop: schedule selection, free motion, energy balance, determinism across threads.
 #include <Eigen/Dense>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
+#include <tuple>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -243,6 +251,199 @@ TEST(Engine, BitIdenticalForAnyThreadCountWithSeveralChunks) {
     EXPECT_EQ(a.second.hourglass, b.second.hourglass);
   }
   omp_set_num_threads(2);
+}
+
+/// A test stage that pushes every node along x with the same force from phase `ph` (a uniform
+/// acceleration of a regular block): from InternalForce it is a spurious force (energy from
+/// nowhere), from ExternalForce a load whose work is booked.
+class PushStage final : public state::Stage {
+ public:
+  PushStage(state::Phase ph, Real f) : ph_(ph), f_(f) {}
+  std::string_view name() const override { return "test.push"; }
+  state::Phase phase() const override { return ph_; }
+  void run(state::StepContext& ctx) override {
+    for (auto& f : ctx.state->nodes.f) f[0] += f_;
+  }
+
+ private:
+  state::Phase ph_;
+  Real f_;
+};
+
+/// A test stage whose force pass never ends once `stuck` is set (a loop that ignores the stop flag).
+class StuckStage final : public state::Stage {
+ public:
+  explicit StuckStage(const std::atomic<bool>* stuck) : stuck_(stuck) {}
+  std::string_view name() const override { return "test.stuck"; }
+  state::Phase phase() const override { return state::Phase::InternalForce; }
+  void run(state::StepContext&) override {
+    while (stuck_->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+
+ private:
+  const std::atomic<bool>* stuck_;
+};
+
+template <class S, class... A>
+class OneStageFactory final : public state::StageFactory {
+ public:
+  explicit OneStageFactory(A... a) : args_(a...) {}
+  std::string_view name() const override { return "test"; }
+  bool needed_by(const model::Model&) const override { return true; }
+  std::vector<std::unique_ptr<state::Stage>> create(const model::Model&, state::State&) const override {
+    std::vector<std::unique_ptr<state::Stage>> v;
+    v.push_back(std::apply([](auto... a) { return std::make_unique<S>(a...); }, args_));
+    return v;
+  }
+
+ private:
+  std::tuple<A...> args_;
+};
+
+state::StageRegistry registry_with_push(state::Phase ph, Real f) {
+  state::StageRegistry r = registry();
+  r.add(std::make_unique<OneStageFactory<PushStage, state::Phase, Real>>(ph, f));
+  return r;
+}
+
+TEST(EnergyGuard, EnergyCreatedFromRestStopsTheRunInTheFirstCycles) {
+  // Block at rest (initial energy 0): the old guard, relative to E_initial + W = 0, never looked.
+  const auto reg = registry_with_push(state::Phase::InternalForce, 1e3);
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = 500;
+  engine::Simulation sim(m, reg);
+  engine::NullSink sink;
+  const auto r = sim.run(sink);
+  ASSERT_EQ(r.reason, engine::Termination::EnergyRatio) << r.message;
+  EXPECT_LT(r.cycles, 5);
+  EXPECT_NE(r.message.find("energy balance"), std::string::npos) << r.message;
+  EXPECT_GT(sim.energy_balance(), 1.5);
+}
+
+TEST(EnergyGuard, BookedExternalWorkIsNoCreation) {
+  const auto reg = registry_with_push(state::Phase::ExternalForce, 1e3);
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = 500;
+  engine::Simulation sim(m, reg);
+  engine::NullSink sink;
+  const auto r = sim.run(sink);
+  ASSERT_TRUE(r.normal()) << r.message;
+  EXPECT_GT(sim.global().external_work, 0);
+  EXPECT_NEAR(sim.global().kinetic, sim.global().external_work, 1e-6 * sim.global().external_work);
+  EXPECT_NEAR(sim.energy_balance(), 1.0, 1e-6);
+}
+
+TEST(EnergyGuard, ZeroBoundsDisableIt) {
+  const auto reg = registry_with_push(state::Phase::InternalForce, 1e3);
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = 50;
+  engine::Simulation sim(m, reg);
+  engine::NullSink sink;
+  engine::RunOptions opt;
+  opt.max_energy_ratio = 0;
+  const auto r = sim.run(sink, opt);
+  EXPECT_EQ(r.reason, engine::Termination::EndCycle) << r.message;
+  EXPECT_EQ(sim.energy_guard_description(), " energy guard: off\n");
+}
+
+/// Counts frames and history samples.
+struct CountingSink final : engine::OutputSink {
+  int frames = 0, samples = 0;
+  std::vector<std::string> notes;
+  void write_frame(const state::Frame&) override { ++frames; }
+  void write_history(const state::HistorySample&) override { ++samples; }
+  void note(const std::string& t) override { notes.push_back(t); }
+  void close() override {}
+};
+
+TEST(OutputSchedule, NextOutputTimeOfAHugeJumpIsComputedNotStepped) {
+  EXPECT_DOUBLE_EQ(engine::next_output_time(0.3, 0.1, 0.25, 1e-12), 0.3);  // still ahead
+  EXPECT_NEAR(engine::next_output_time(0.1, 0.1, 0.35, 1e-12), 0.4, 1e-15);
+  const Real t = 7.3e11;
+  const Real next = engine::next_output_time(1e-4, 1e-4, t, 1e-9);
+  EXPECT_GT(next, t);
+  EXPECT_LT(next, t + 1e-2);
+}
+
+TEST(OutputSchedule, AStepAcrossManyIntervalsWritesOneState) {
+  const auto reg = registry();
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = 5;
+  m.output.d3plot.dt = 1e-15;  // every step (about 1e-6 s) crosses ~1e9 intervals
+  m.output.glstat.dt = 1e-15;
+  engine::Simulation sim(m, reg);
+  CountingSink sink;
+  const auto r = sim.run(sink);
+  ASSERT_TRUE(r.normal()) << r.message;
+  EXPECT_EQ(sink.frames, 6);   // cycles 0..5, one each
+  EXPECT_EQ(sink.samples, 6);
+  ASSERT_FALSE(sink.notes.empty());
+  EXPECT_NE(sink.notes[0].find("[none, 1.5]"), std::string::npos) << sink.notes[0];
+}
+
+TEST(StopRequest, AStuckCycleEndsTheProcessWithin1s) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    static std::atomic<bool> stuck{false}, stop{false};
+    state::StageRegistry reg = registry();
+    reg.add(std::make_unique<OneStageFactory<StuckStage, const std::atomic<bool>*>>(&stuck));
+    model::Model m = elastic_block(1, 0);
+    m.termination.endtim = 0;
+    m.termination.endcyc = 1000000000;
+    engine::Simulation sim(m, reg);
+    engine::NullSink sink;
+    engine::RunOptions opt;
+    opt.stop = &stop;
+    std::thread t([] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      stuck = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      stop = true;  // the cycle is stuck now
+    });
+    t.detach();
+    sim.run(sink, opt);
+    ::_exit(3);  // not reached: the loop never sees the request
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  pid_t w = 0;
+  while ((w = ::waitpid(child, &status, WNOHANG)) == 0 &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (w == 0) {
+    ::kill(child, SIGKILL);
+    ::waitpid(child, &status, 0);
+    FAIL() << "the stuck run did not end within 10 s of the stop request";
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_LT(s, 0.3 + 1.0 + 0.5);  // stop at 0.3 s, grace 1 s
+}
+
+TEST(StopRequest, ARunningLoopWritesTheFinalStateAndNoWatchdogFires) {
+  const auto reg = registry();
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = 1000000000;
+  engine::Simulation sim(m, reg);
+  CountingSink sink;
+  std::atomic<bool> stop{false};
+  engine::RunOptions opt;
+  opt.stop = &stop;
+  std::thread t([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop = true;
+  });
+  const auto r = sim.run(sink, opt);
+  t.join();
+  EXPECT_EQ(r.reason, engine::Termination::Interrupted);
+  EXPECT_GE(sink.frames, 2);
 }
 
 }  // namespace

@@ -381,6 +381,61 @@ TEST(VtkSeries, SinglePointBlockIsVtp) {
   }
 }
 
+TEST(VtkSeries, FrameWithoutBlocksIsAnEmptyVtu) {
+  // A deck with nodes and no elements: the states are written and listed, with no points.
+  const auto dir = scratch("noblocks");
+  io::VtkSeriesWriter w(dir);
+  for (int k = 0; k < 2; ++k) {
+    state::Frame f;
+    f.time = 1e-3 * k;
+    f.cycle = k;
+    EXPECT_EQ(w.write(f).file, "d3plot_000" + std::to_string(k) + ".vtu");
+  }
+  const auto idx = read_pvd(dir / "d3plot.pvd");
+  ASSERT_EQ(idx.size(), 2u);
+  vtkNew<vtkXMLUnstructuredGridReader> r;
+  r->SetFileName((dir / idx[1].second).c_str());
+  r->Update();
+  ASSERT_NE(r->GetOutput(), nullptr);
+  EXPECT_EQ(r->GetOutput()->GetNumberOfPoints(), 0);
+  auto* t = r->GetOutput()->GetFieldData()->GetArray("TimeValue");
+  ASSERT_NE(t, nullptr);
+  EXPECT_DOUBLE_EQ(t->GetComponent(0, 0), 1e-3);
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+}
+
+TEST(VtkSeries, EmptyBlocksInAMultiblockWriteAndRename) {
+  const auto dir = scratch("emptyblocks");
+  io::VtkSeriesWriter w(dir);
+  state::Frame empty;
+  empty.blocks.resize(2);
+  empty.blocks[0].name = "solids";
+  empty.blocks[1].name = "sph";
+  empty.blocks[1].kind = state::FrameBlock::Kind::Points;
+  EXPECT_EQ(w.write(empty).file, "d3plot_0000.vtm");
+  // one empty block next to a full one
+  auto mixed = make_frame(1);
+  mixed.blocks[0] = state::FrameBlock{};
+  mixed.blocks[0].name = "solids";
+  EXPECT_EQ(w.write(mixed).file, "d3plot_0001.vtm");
+  // and a frame without any block once the series is a multiblock one
+  state::Frame none;
+  none.time = 2e-3;
+  EXPECT_EQ(w.write(none).file, "d3plot_0002.vtm");
+  const auto idx = read_pvd(dir / "d3plot.pvd");
+  ASSERT_EQ(idx.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    vtkNew<vtkXMLMultiBlockDataReader> r;
+    r->SetFileName((dir / idx[k].second).c_str());
+    r->Update();
+    auto* mb = vtkMultiBlockDataSet::SafeDownCast(r->GetOutputDataObject(0));
+    ASSERT_NE(mb, nullptr) << idx[k].second;
+    EXPECT_EQ(mb->GetNumberOfBlocks(), k == 2 ? 0u : 2u) << idx[k].second;
+    if (k == 1) check_sph(vtkPolyData::SafeDownCast(mb->GetBlock(1)), 1);
+  }
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+}
+
 TEST(VtkSeries, InconsistentArrayIsAnError) {
   const auto dir = scratch("bad");
   io::VtkSeriesWriter w(dir);
