@@ -164,6 +164,7 @@ int cmd_run(int argc, char** argv) {
 #endif
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGXFSZ, SIG_IGN);  // past a file-size limit: a write error with its reason, not a core dump
   engine::RunOptions opt;
   opt.progress_interval_s = args.progress_s;
   opt.log = stdout;

@@ -3,8 +3,13 @@
 /// @brief The ASCII history writers, with the printf layouts of LS-DYNA's files.
 #include "io/ascii_history.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdarg>
+#include <cstring>
+
+#include <stdio_ext.h>
+#include <unistd.h>
 
 #include "core/diagnostics.hpp"
 
@@ -251,7 +256,7 @@ AsciiHistoryWriter::AsciiHistoryWriter(const model::Model& m, const std::filesys
     if (!history_requested(m.output, f) || !history_wants_ascii(m.output, f)) continue;
     const auto path = dir_ / std::string(history_file_name(f));
     std::FILE* fp = std::fopen(path.c_str(), "w");
-    if (!fp) throw Error("cannot create " + path.string());
+    if (!fp) throw Error("cannot create " + path.string() + ": " + std::strerror(errno));
     files_[static_cast<std::size_t>(f)] = fp;
     std::string text = head;
     switch (f) {
@@ -275,8 +280,20 @@ void AsciiHistoryWriter::append(HistoryFile f, std::string text) {
   std::FILE* fp = files_[static_cast<std::size_t>(f)];
   if (!fp || text.empty()) return;
   ascii::unsign_zeros(text);
+  errno = 0;
+  const long before = std::ftell(fp);
   if (std::fwrite(text.data(), 1, text.size(), fp) != text.size() || std::fflush(fp) != 0) {
-    throw Error("write error on " + (dir_ / std::string(history_file_name(f))).string());
+    const int err = errno;
+    // Drop the part of the record that reached the disk (the file ends with a complete record)
+    // and write nothing more to this file.
+    __fpurge(fp);  // the unwritten rest of the buffer must not follow at close
+    if (before >= 0 && ::ftruncate(::fileno(fp), before) != 0) {
+      // the partial record stays: readers see a truncated last block
+    }
+    std::fclose(fp);
+    files_[static_cast<std::size_t>(f)] = nullptr;
+    throw Error("cannot write " + (dir_ / std::string(history_file_name(f))).string() + ": " +
+                (err ? std::strerror(err) : "write error"));
   }
 }
 

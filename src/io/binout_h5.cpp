@@ -5,8 +5,13 @@
 
 #include <hdf5.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <unordered_map>
@@ -19,8 +24,40 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw Error("binout.h5: " + what + " failed");
+  if (status >= 0) return;
+  const int err = errno;
+  throw Error("binout.h5: " + what + " failed" + (err ? std::string(": ") + std::strerror(err) : std::string()));
 }
+
+/// Rows per chunk of a series of `width` values per row (0: a scalar series): about 4 KiB (the
+/// file is flushed after every sample and a dirty chunk is written whole, so small chunks are
+/// faster: 5000 samples of the unit-test model take 4.2 s at 4 KiB, 10.4 s at 64 KiB), a full
+/// row at least, and no more rows than the run will write (`expected_rows`, 0: unknown), since a
+/// chunk is allocated whole.
+hsize_t rows_per_chunk(std::size_t width, hsize_t expected_rows) {
+  hsize_t rows = std::max<hsize_t>(1, 512 / std::max<std::size_t>(1, width));
+  if (expected_rows > 0) rows = std::min(rows, expected_rows);
+  return rows;
+}
+
+/// The series of a group: time, cycle, ids and the quantities written by write_<file> below.
+constexpr std::size_t series_count(HistoryFile f) {
+  switch (f) {
+    case HistoryFile::Glstat: return 2 + 21;
+    case HistoryFile::Matsum: return 3 + 12;
+    case HistoryFile::Rbdout: return 3 + 24;
+    case HistoryFile::Nodout: return 3 + 12;
+    case HistoryFile::Rcforc: return 3 + 8;
+    case HistoryFile::Sphout: return 3 + 14;
+    case HistoryFile::Elout: return 3 + 8;
+  }
+  return 32;
+}
+/// File space one series may take beyond its chunks (object header, index node, attribute,
+/// group entry: about 300 bytes measured).
+constexpr std::size_t kSeriesOverhead = 1024;
+/// Chunk index growth when a chunk is added (a B-tree node of 2 x 4 entries, H5Pset_istore_k).
+constexpr std::size_t kChunkIndexGrowth = 512;
 
 void write_string_attribute(hid_t obj, const char* name, const std::string& value) {
   hid_t type = H5Tcopy(H5T_C_S1);
@@ -41,7 +78,9 @@ void write_string_attribute(hid_t obj, const char* name, const std::string& valu
 /// One history group: its datasets, the entity columns and the number of complete rows.
 class BinoutH5Writer::Group {
  public:
-  Group(hid_t file, const std::string& name) {
+  /// `expected_rows`: the samples the run will write (0: unknown), to size the chunks.
+  Group(hid_t file, const std::string& name, hsize_t expected_rows, std::size_t max_series)
+      : expected_rows_(expected_rows), max_series_(max_series) {
     id_ = H5Gcreate2(file, ("/" + name).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (id_ < 0) throw Error("binout.h5: cannot create group /" + name);
   }
@@ -83,6 +122,21 @@ class BinoutH5Writer::Group {
     return it == col_.end() ? -1 : static_cast<long>(it->second);
   }
   std::size_t width() const { return ids_.size(); }
+  /// Bound on the file space the next row takes (`entities`: the entity count of the sample):
+  /// a new chunk for each series whose last chunk is full, and the series of a group that has
+  /// none yet.
+  std::size_t growth_bound(std::size_t entities) const {
+    std::size_t b = kSeriesOverhead;
+    if (sets_.size() <= 2 || (ids_.empty() && entities > 0)) {  // series still to be created
+      const std::size_t w = std::max<std::size_t>(1, entities);
+      b += max_series_ * (static_cast<std::size_t>(rows_per_chunk(w, expected_rows_)) * w * 8 + kSeriesOverhead);
+    }
+    for (const auto& [name, d] : sets_) {
+      const hsize_t rpc = rows_per_chunk(d.width, expected_rows_);
+      if (rows_ % rpc == 0) b += static_cast<std::size_t>(rpc) * std::max<std::size_t>(1, d.width) * 8 + kChunkIndexGrowth;
+    }
+    return b;
+  }
 
   /// A per-entity quantity at the current row: `row` has width() values.
   void row(const std::string& name, const char* units, const std::vector<double>& row) {
@@ -110,9 +164,7 @@ class BinoutH5Writer::Group {
     if (it != sets_.end()) return it->second;
     const int rank = width ? 2 : 1;
     hsize_t dims[2] = {0, width}, maxdims[2] = {H5S_UNLIMITED, width};
-    // About 64 KiB per chunk; a full row at least.
-    const hsize_t rows_per_chunk = std::max<hsize_t>(1, 8192 / std::max<std::size_t>(1, width));
-    hsize_t chunk[2] = {rows_per_chunk, std::max<std::size_t>(1, width)};
+    hsize_t chunk[2] = {rows_per_chunk(width, expected_rows_), std::max<std::size_t>(1, width)};
     hid_t space = H5Screate_simple(rank, dims, maxdims);
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, rank, chunk);
@@ -142,6 +194,8 @@ class BinoutH5Writer::Group {
   }
 
   hid_t id_ = -1;
+  hsize_t expected_rows_ = 0;
+  std::size_t max_series_ = 0;
   std::map<std::string, Set> sets_;
   std::vector<Id> ids_;
   std::unordered_map<Id, std::size_t> col_;
@@ -294,18 +348,34 @@ BinoutH5Writer::BinoutH5Writer(const model::Model& m, const std::filesystem::pat
   for (HistoryFile f : kHistoryFiles) any = any || history_requested(m.output, f);
   if (!any) return;  // no history requested: no file
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported through exceptions
-  hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw Error("cannot create " + path.string());
+  // Chunk B-tree nodes of 2 x 4 entries instead of 2 x 32: a node is allocated whole, and a
+  // series of a short run has a single chunk (1.5 KiB of index each at the default).
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  H5Pset_istore_k(fcpl, 4);
+  hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  H5Pclose(fcpl);
+  if (file < 0) {
+    const int err = errno;
+    throw Error("cannot create " + path.string() + (err ? std::string(": ") + std::strerror(err) : std::string()));
+  }
   file_ = file;
+  path_ = path;
+  void* handle = nullptr;
+  if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 && handle) fd_ = *static_cast<int*>(handle);
   write_string_attribute(file, "title", title);
   write_string_attribute(file, "version", version_string());
   write_string_attribute(file, "date", lsdyna_date());
   for (HistoryFile f : kHistoryFiles) {
     if (history_requested(m.output, f)) {
-      groups_[static_cast<std::size_t>(f)] = std::make_unique<Group>(file, std::string(history_file_name(f)));
+      // Samples of the run: one per interval up to ENDTIM, the first and the final state.
+      const Real dt = history_request(m.output, f).dt;
+      hsize_t rows = 0;
+      if (m.termination.endtim > 0 && dt > 0 && m.termination.endtim / dt < 1e9)
+        rows = static_cast<hsize_t>(std::ceil(m.termination.endtim / dt)) + 2;
+      groups_[static_cast<std::size_t>(f)] = std::make_unique<Group>(file, std::string(history_file_name(f)), rows, series_count(f));
     }
   }
-  H5Fflush(file, H5F_SCOPE_GLOBAL);
+  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
 }
 
 BinoutH5Writer::~BinoutH5Writer() {
@@ -315,8 +385,60 @@ BinoutH5Writer::~BinoutH5Writer() {
   }
 }
 
+namespace {
+
+/// Entities of `s` that file `f` takes a row of.
+std::size_t entity_count(const state::HistorySample& s, HistoryFile f) {
+  switch (f) {
+    case HistoryFile::Glstat: return 0;
+    case HistoryFile::Matsum: return s.parts.size();
+    case HistoryFile::Rbdout: return s.rigid_bodies.size();
+    case HistoryFile::Nodout: return s.nodes.size();
+    case HistoryFile::Rcforc: return s.contacts.size();
+    case HistoryFile::Sphout: return s.sph.size();
+    case HistoryFile::Elout: return s.solids.size();
+  }
+  return 0;
+}
+
+}  // namespace
+
+void BinoutH5Writer::reserve(std::size_t bytes) {
+  // The file space the next sample may take is allocated on disk before HDF5 writes it: a full
+  // disk (or a file-size limit) is then met here, between samples, while the file on disk is the
+  // consistent one of the last flush, and never in the middle of HDF5's metadata writes.
+  haddr_t eoa = 0;
+  check(H5Fget_eoa(static_cast<hid_t>(file_), &eoa), "end of file");
+  const std::uint64_t want = static_cast<std::uint64_t>(eoa) + bytes;
+  if (want <= reserved_) return;
+  const std::uint64_t len = bytes + bytes / 4;  // a little ahead: fewer calls
+  const int rc = ::posix_fallocate(fd_, static_cast<off_t>(eoa), static_cast<off_t>(len));
+  if (rc == EOPNOTSUPP || rc == EINVAL) return;  // no preallocation here: write as before
+  if (rc != 0)
+    throw Error("cannot write " + path_.string() + ": " + std::strerror(rc) + " (reserving " +
+                std::to_string(len / 1024) + " KiB for the next samples)");
+  reserved_ = eoa + len;
+}
+
 void BinoutH5Writer::write(const state::HistorySample& s) {
   if (file_ < 0) return;
+  try {
+    write_sample(s);
+  } catch (...) {
+    // Stop writing and close cleanly: the file keeps the samples of the last flush.
+    close();
+    throw;
+  }
+}
+
+void BinoutH5Writer::write_sample(const state::HistorySample& s) {
+  std::size_t bound = kSeriesOverhead;
+  for (HistoryFile f : kHistoryFiles) {
+    const auto& g = groups_[static_cast<std::size_t>(f)];
+    if (g && history_due(s, f)) bound += g->growth_bound(entity_count(s, f));
+  }
+  reserve(bound);
+  errno = 0;
   for (HistoryFile f : kHistoryFiles) {
     auto& g = groups_[static_cast<std::size_t>(f)];
     if (!g || !history_due(s, f)) continue;
@@ -335,11 +457,19 @@ void BinoutH5Writer::write(const state::HistorySample& s) {
 }
 
 void BinoutH5Writer::close() {
-  for (auto& g : groups_) g.reset();
-  if (file_ >= 0) {
-    H5Fclose(static_cast<hid_t>(file_));
-    file_ = -1;
+  if (file_ < 0) return;
+  const hid_t file = static_cast<hid_t>(file_);
+  file_ = -1;
+  // Give back the space reserved ahead (HDF5 extends the file again if closing needs more).
+  haddr_t eoa = 0;
+  if (fd_ >= 0 && reserved_ > 0 && H5Fget_eoa(file, &eoa) >= 0) {
+    if (::ftruncate(fd_, static_cast<off_t>(eoa)) != 0) {
+      // keep the larger file: it opens all the same
+    }
   }
+  for (auto& g : groups_) g.reset();
+  H5Fclose(file);
+  fd_ = -1;
 }
 
 }  // namespace pontoon::io

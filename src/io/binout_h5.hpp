@@ -11,6 +11,7 @@
 /// file that opens and whose `time` length counts only complete samples.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -31,7 +32,9 @@ class BinoutH5Writer {
   BinoutH5Writer(const BinoutH5Writer&) = delete;
   BinoutH5Writer& operator=(const BinoutH5Writer&) = delete;
 
-  /// Appends one row to every group that is due at this sample, then flushes the file.
+  /// Appends one row to every group that is due at this sample, then flushes the file. The
+  /// space of the sample is allocated on disk first: on a full disk (or past a file-size limit)
+  /// the writer throws before writing, closes the file, and the file keeps every earlier sample.
   void write(const state::HistorySample& s);
   void close();
   bool has_group(HistoryFile f) const { return groups_[static_cast<std::size_t>(f)] != nullptr; }
@@ -39,7 +42,14 @@ class BinoutH5Writer {
   class Group;  ///< implementation detail (one HDF5 group and its datasets)
 
  private:
+  void write_sample(const state::HistorySample& s);
+  /// Makes sure `bytes` beyond HDF5's end of allocation are allocated on disk.
+  void reserve(std::size_t bytes);
+
   long long file_ = -1;  ///< hid_t (kept opaque so that hdf5.h stays out of this header)
+  int fd_ = -1;          ///< the file's descriptor (HDF5's sec2 driver)
+  std::uint64_t reserved_ = 0;  ///< file offset up to which space is allocated on disk
+  std::filesystem::path path_;
   EntityLookup lookup_;
   std::array<std::unique_ptr<Group>, kHistoryFiles.size()> groups_;
 };

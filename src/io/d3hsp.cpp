@@ -3,7 +3,9 @@
 /// @brief D3hsp: the run log in LS-DYNA's d3hsp style.
 #include "io/d3hsp.hpp"
 
+#include <cerrno>
 #include <cstdarg>
+#include <cstring>
 #include <variant>
 
 #include "core/diagnostics.hpp"
@@ -51,7 +53,7 @@ std::string section_name(const model::Section& s) {
 
 D3hsp::D3hsp(const std::filesystem::path& path, const std::string& title) : path_(path) {
   fp_ = std::fopen(path.c_str(), "w");
-  if (!fp_) throw Error("cannot create " + path.string());
+  if (!fp_) throw Error("cannot create " + path.string() + ": " + std::strerror(errno));
   std::string t;
   t += strf("     Date: %s      Time: %s\n\n", lsdyna_date().c_str(), lsdyna_clock().c_str());
   t += "     ____________________________________________________\n";

@@ -17,6 +17,7 @@
 #include <vtkCompositeDataSet.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -180,7 +181,16 @@ void write_with(vtkXMLWriter* w, vtkDataObject* obj, const fs::path& file) {
   configure(w);
   w->SetInputData(obj);
   w->SetFileName(file.string().c_str());
-  if (w->Write() != 1) throw Error("d3plot output: VTK could not write " + file.string());
+  errno = 0;
+  if (w->Write() != 1 || w->GetErrorCode() != vtkErrorCode::NoError) {
+    const unsigned long code = w->GetErrorCode();
+    const int err = errno;
+    std::string why = err ? std::strerror(err)
+                    : code == vtkErrorCode::OutOfDiskSpaceError ? "out of disk space"
+                    : code == vtkErrorCode::CannotOpenFileError ? "cannot open the file"
+                                                                : "write failed";
+    throw Error("d3plot output: cannot write " + file.string() + ": " + why);
+  }
 }
 
 /// Renames `from` onto `to`, replacing a directory left there by an earlier run.
@@ -248,6 +258,20 @@ VtkSeriesWriter::VtkSeriesWriter(fs::path out_dir, std::string base)
 }
 
 const VtkSeriesWriter::Entry& VtkSeriesWriter::write(const state::Frame& frame) {
+  try {
+    return write_state(frame);
+  } catch (...) {
+    // A failed state (disk full, ...) leaves no temporary behind; the states listed stay intact.
+    std::error_code ec;
+    char stem_buf[64];
+    std::snprintf(stem_buf, sizeof stem_buf, "_%04zu", entries_.size());
+    fs::remove_all(dir_ / ("." + base_ + stem_buf + ".tmp"), ec);
+    fs::remove(dir_ / ("." + base_ + ".pvd.tmp"), ec);
+    throw;
+  }
+}
+
+const VtkSeriesWriter::Entry& VtkSeriesWriter::write_state(const state::Frame& frame) {
   char stem_buf[64];
   std::snprintf(stem_buf, sizeof stem_buf, "_%04zu", entries_.size());
   const std::string stem = base_ + stem_buf;
@@ -319,7 +343,7 @@ void VtkSeriesWriter::write_index() const {
     }
     out << "  </Collection>\n</VTKFile>\n";
     out.flush();
-    if (!out) throw Error("d3plot output: cannot write " + tmp.string());
+    if (!out) throw Error("d3plot output: cannot write " + tmp.string() + ": " + std::strerror(errno));
   }
   replace(tmp, index_path());
 }

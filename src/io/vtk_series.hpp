@@ -39,6 +39,7 @@ class VtkSeriesWriter {
   const std::filesystem::path& directory() const { return dir_; }
 
  private:
+  const Entry& write_state(const state::Frame& frame);
   void write_index() const;
 
   std::filesystem::path dir_;

@@ -27,3 +27,17 @@ add_test(NAME cli_run_interrupt
   COMMAND ${Python3_EXECUTABLE} ${_cli}/interrupt_test.py $<TARGET_FILE:pontoon>
           ${PROJECT_SOURCE_DIR}/decks/verification/taylor_bar/taylor_bar.k)
 set_tests_properties(cli_run_interrupt PROPERTIES LABELS cli TIMEOUT 180 ENVIRONMENT "${_env}")
+
+# Faults during a run: file-size limit (a full disk), read-only folder, a deck of nodes only,
+# particles 1e15 m apart: a clear error or a normal end, readable output, no hang.
+foreach(case file_size read_only)
+  add_test(NAME cli_run_fault_${case}
+    COMMAND ${Python3_EXECUTABLE} ${_cli}/run_faults_test.py $<TARGET_FILE:pontoon> ${_cli}/data ${case}
+            ${PROJECT_SOURCE_DIR}/decks/verification/taylor_bar/taylor_bar.k)
+  set_tests_properties(cli_run_fault_${case} PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${_env}")
+endforeach()
+foreach(case nodes_only far_apart)
+  add_test(NAME cli_run_fault_${case}
+    COMMAND ${Python3_EXECUTABLE} ${_cli}/run_faults_test.py $<TARGET_FILE:pontoon> ${_cli}/data ${case})
+  set_tests_properties(cli_run_fault_${case} PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "${_env}")
+endforeach()

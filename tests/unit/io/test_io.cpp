@@ -8,6 +8,7 @@
 #include <hdf5.h>
 #include <pugixml.hpp>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -789,6 +790,28 @@ TEST(BinoutH5, GroupsDatasetsAndUnits) {
   H5Fclose(f);
 }
 
+TEST(BinoutH5, ShortRunWritesASmallFile) {
+  // Every history requested, ENDTIM = 10 intervals: chunks sized to the run's 12 samples, not
+  // 64 KiB per quantity (about 100 quantities here: that was 6.5 MB).
+  const auto dir = scratch("h5small");
+  auto m = make_model();
+  m.termination.endtim = 1e-2;
+  {
+    io::BinoutH5Writer w(m, dir / "binout.h5", "small");
+    for (int k = 0; k <= 10; ++k) w.write(make_sample(k));
+  }
+  const auto bytes = fs::file_size(dir / "binout.h5");
+  std::printf("binout.h5 of 11 samples: %ju bytes\n", static_cast<std::uintmax_t>(bytes));
+  EXPECT_LT(bytes, 200u * 1024u);
+  hid_t f = H5Fopen((dir / "binout.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_doubles(f, "/glstat/time").size(), 11u);
+  std::vector<hsize_t> dims;
+  read_doubles(f, "/nodout/x_displacement", &dims);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{11, 3}));
+  H5Fclose(f);
+}
+
 TEST(BinoutH5, KilledWriterLeavesReadableFile) {
   const auto dir = scratch("h5killed");
   const pid_t child = ::fork();
@@ -812,6 +835,89 @@ TEST(BinoutH5, KilledWriterLeavesReadableFile) {
   read_doubles(f, "/sphout/density", &dims);
   EXPECT_EQ(dims, (std::vector<hsize_t>{2, 2}));
   H5Fclose(f);
+}
+
+/// Runs `body` in a child process whose files may not grow past `limit` bytes (RLIMIT_FSIZE,
+/// SIGXFSZ ignored: writes fail with EFBIG, as on a full disk); returns the child's exit status.
+template <class F>
+int with_file_size_limit(rlim_t limit, F body) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit rl{limit, limit};
+    if (::setrlimit(RLIMIT_FSIZE, &rl) != 0) ::_exit(90);
+    ::_exit(body());
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+TEST(BinoutH5, FullFileSystemEndsWithAClearErrorAndAReadableFile) {
+  const auto dir = scratch("h5full");
+  const auto path = dir / "binout.h5";
+  const int rc = with_file_size_limit(2048 * 1024, [&] {
+    auto m = make_model();
+    int written = 0;
+    try {
+      io::BinoutH5Writer w(m, path, "full");
+      for (; written < 100000; ++written) w.write(make_sample(written));
+      return 4;  // never failed
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      std::FILE* f = std::fopen((dir / "result").c_str(), "w");
+      std::fprintf(f, "%d\n%s\n", written, msg.c_str());
+      std::fclose(f);
+      return msg.find(path.string()) != std::string::npos && msg.find("File too large") != std::string::npos ? 0 : 5;
+    }
+  });
+  const std::string result = slurp(dir / "result");
+  ASSERT_EQ(rc, 0) << result;
+  const int written = std::atoi(result.c_str());
+  ASSERT_GT(written, 2) << result;
+  EXPECT_LE(fs::file_size(path), 2048u * 1024u);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const auto t = read_doubles(f, "/glstat/time");
+  ASSERT_EQ(t.size(), static_cast<std::size_t>(written));
+  for (int k = 0; k < written; ++k) EXPECT_DOUBLE_EQ(t[static_cast<std::size_t>(k)], 1e-3 * k);
+  std::vector<hsize_t> dims;
+  const auto dx = read_doubles(f, "/nodout/x_displacement", &dims);
+  ASSERT_EQ(dims, (std::vector<hsize_t>{static_cast<hsize_t>(written), 3}));
+  H5Fclose(f);
+}
+
+TEST(AsciiHistoryRequests, FullFileSystemLeavesCompleteRecordsAndSaysWhy) {
+  const auto dir = scratch("asciifull");
+  const int rc = with_file_size_limit(20 * 1024, [&] {
+    auto m = make_model(false);
+    try {
+      io::AsciiHistoryWriter w(m, dir, "full");
+      for (int k = 0; k < 100000; ++k) w.write(make_sample(k));
+      return 4;
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      return msg.find((dir / "glstat").string()) != std::string::npos && msg.find("File too large") != std::string::npos ? 0 : 5;
+    }
+  });
+  ASSERT_EQ(rc, 0);
+  // the file ends with a complete glstat block: the failed one was taken back
+  const std::string t = slurp(dir / "glstat");
+  ASSERT_FALSE(t.empty());
+  EXPECT_EQ(t.back(), '\n');
+  const auto last = t.rfind(" dt of cycle");
+  ASSERT_NE(last, std::string::npos);
+  EXPECT_NE(t.find("total energy / initial energy", last), std::string::npos);
+}
+
+TEST(D3hsp, UncreatableFileNamesTheReason) {
+  const auto dir = scratch("d3hsp_missing");
+  try {
+    io::D3hsp log(dir / "no_such_folder" / "d3hsp", "t");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_folder/d3hsp: No such file or directory"), std::string::npos) << e.what();
+  }
 }
 
 // ---- d3hsp and the sink -----------------------------------------------------------------------
