@@ -21,6 +21,8 @@ class OutputSink {
   virtual void write_history(const state::HistorySample& sample) = 0;
   /// A line for the run log (d3hsp), e.g. the settings of the safety checks.
   virtual void note(const std::string& text) { (void)text; }
+  /// A warning for the run log (d3hsp counts them).
+  virtual void warning(const std::string& text) { (void)text; }
   /// Flush and close every file. Called once, also after an error termination or a signal.
   virtual void close() = 0;
 };

@@ -73,6 +73,8 @@ void Simulation::initialize() {
   for (int p = 0; p < Schedule::kPhaseCount; ++p)
     for (state::Stage* st : schedule_.phase(static_cast<state::Phase>(p))) st->initialize(ctx);
   initialized_ = true;
+  for (const auto& st : schedule_.stages())
+    for (auto& w : st->warnings()) warnings_.push_back(std::move(w));
   if (model_.termination.endtim <= 0 && model_.termination.endcyc <= 0)
     terminate(Termination::StageError,
               "*CONTROL_TERMINATION: neither ENDTIM nor ENDCYC is set; the run would never end");
@@ -478,6 +480,10 @@ RunResult Simulation::run(OutputSink& sink, const RunOptions& opt) {
   double next_progress = opt.progress_interval_s;
   set_energy_bounds(opt.min_energy_ratio, opt.max_energy_ratio);
   sink.note(energy_guard_description());
+  for (const auto& w : warnings_) {
+    sink.warning(w);
+    if (opt.log) fmt::print(opt.log, "warning: {}\n", w);
+  }
   bool ok = !done_;
   while (ok) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {

@@ -114,6 +114,8 @@ class Simulation {
   /// Bounds of the energy guard (RunOptions::min/max_energy_ratio; run() sets them from its
   /// options, step() alone uses the RunOptions defaults). 0 disables a bound.
   void set_energy_bounds(Real min_ratio, Real max_ratio);
+  /// Warnings of the stages' initialization (run() writes them to the log and d3hsp).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// The guard and its bounds in words (the d3hsp line).
   std::string energy_guard_description() const;
   /// The guarded quantity at the last cycle: 1 + (E_total - E_initial - W_ext) / E_scale.
@@ -146,6 +148,7 @@ class Simulation {
   Real min_energy_ratio_ = RunOptions{}.min_energy_ratio;
   Real max_energy_ratio_ = RunOptions{}.max_energy_ratio;
   state::GlobalSummary global_;
+  std::vector<std::string> warnings_;
   state::DtBound last_bound_;
   RunResult result_;
   std::vector<Vec3> f_int_;              ///< internal + contact forces of this cycle

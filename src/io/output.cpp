@@ -40,6 +40,7 @@ void OutputWriter::write_history(const state::HistorySample& sample) {
 }
 
 void OutputWriter::note(const std::string& text) { d3hsp_->message(text); }
+void OutputWriter::warning(const std::string& text) { d3hsp_->warning(text); }
 
 void OutputWriter::close() {
   if (closed_) return;

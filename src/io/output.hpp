@@ -30,6 +30,8 @@ class OutputWriter final : public engine::OutputSink {
   void write_history(const state::HistorySample& sample) override;
   /// Appends `text` to d3hsp.
   void note(const std::string& text) override;
+  /// A warning in d3hsp.
+  void warning(const std::string& text) override;
   /// Flushes and closes the VTK, ASCII and HDF5 outputs. Safe to call more than once; later frames
   /// and samples are ignored. d3hsp() stays usable (termination, timing) until destruction.
   void close() override;

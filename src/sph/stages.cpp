@@ -22,6 +22,7 @@ class NeighbourStage final : public state::Stage {
     ctx.state->hydrostatic_level = sys_->hydrostatic_level();
   }
   void run(state::StepContext& ctx) override { sys_->pre_step(ctx.time); }
+  std::vector<std::string> warnings() const override { return sys_->warnings(); }
 
  private:
   std::shared_ptr<System> sys_;

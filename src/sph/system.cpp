@@ -301,9 +301,35 @@ void System::compute_initial_h() {
       }
       nn[k] = best;
     }
+    // The part's spacing is the median nearest-neighbour distance: the lattice spacing of a
+    // regular distribution, and not set by a few stray particles (the largest distance was).
+    std::vector<Real> d;
+    d.reserve(idx.size());
+    for (auto k : idx)
+      if (std::isfinite(nn[static_cast<std::size_t>(k)])) d.push_back(nn[static_cast<std::size_t>(k)]);
     Real spacing = 0;
-    for (auto k : idx) spacing = std::max(spacing, nn[static_cast<std::size_t>(k)]);
+    if (!d.empty()) {
+      std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+      spacing = d[d.size() / 2];
+    }
     parts_[pi].spacing = spacing;
+    // Isolated particles: the nearest neighbour farther than kIsolated spacings.
+    constexpr Real kIsolated = 3;
+    std::vector<std::int64_t> lonely;
+    for (auto k : idx)
+      if (spacing > 0 && nn[static_cast<std::size_t>(k)] > kIsolated * spacing) lonely.push_back(k);
+    if (!lonely.empty()) {
+      std::string ids;
+      for (std::size_t a = 0; a < lonely.size() && a < 10; ++a)
+        ids += fmt::format("{}{}", a ? ", " : "", P.id[static_cast<std::size_t>(lonely[a])]);
+      if (lonely.size() > 10) ids += fmt::format(" and {} more", lonely.size() - 10);
+      const auto k0 = static_cast<std::size_t>(lonely[0]);
+      warnings_.push_back(fmt::format(
+          "SPH part {}: {} isolated particle(s) (nearest neighbour more than {} x the spacing {:.4g} away): "
+          "particle {} at ({:.6g}, {:.6g}, {:.6g}) is {:.4g} from its nearest neighbour; particles {}",
+          m_.parts[pi].id, lonely.size(), kIsolated, spacing, P.id[k0], P.x[k0][0], P.x[k0][1], P.x[k0][2],
+          nn[k0], ids));
+    }
   }
   for (std::size_t pi = 0; pi < parts_.size(); ++pi) {
     auto& pp = parts_[pi];

@@ -31,7 +31,7 @@ namespace pontoon::sph {
 struct PartParams {
   bool is_sph = false;
   Real h0 = 0, hmin = 0.2, hmax = 2.0;  ///< hmin/hmax: absolute bounds HMIN*h0, HMAX*h0
-  Real spacing = 0;                      ///< largest nearest-neighbour distance of the part
+  Real spacing = 0;                      ///< median nearest-neighbour distance of the part
   Real rho0 = 0;                         ///< material RO
   Real start = 0, death = 1e20;          ///< *SECTION_SPH START / DEATH
   Real pc = -kInfinity, mu = 0;          ///< MAT_NULL PC, MU (no cutoff for other materials)
@@ -141,6 +141,9 @@ class System {
   std::vector<std::int32_t> neighbour_list(std::size_t k) const;
   /// Forces a rebuild in the next pre_step.
   void request_rebuild() { need_rebuild_ = true; }
+  /// Warnings of initialize(): particles whose nearest neighbour of the same part is far
+  /// beyond the part's spacing (isolated; named by ID).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// IHYDRO: the free-surface level (along -g) used by the hydrostatic start; NaN without one.
   Real hydrostatic_level() const { return hydro_level_; }
   /// Bytes held by the particle store, neighbour lists and search scratch.
@@ -168,6 +171,7 @@ class System {
   void make_ghosts(Real reach);
   void hydrostatic_init(const Vec3& g);
   void compute_initial_h();
+  std::vector<std::string> warnings_;
 
   const model::Model& m_;
   std::shared_ptr<state::ParticleSet> ps_;

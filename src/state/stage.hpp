@@ -78,6 +78,8 @@ class Stage {
   /// internal/hourglass filled from tally_energy); stages add kinetic energy, mass, momentum of
   /// their parts there by dense part index. `h.due` says which files are being written.
   virtual void contribute_history(HistorySample& h) const {}
+  /// Warnings found by initialize() (isolated particles, ...); the engine reports them once.
+  virtual std::vector<std::string> warnings() const { return {}; }
   /// Non-empty: the run must stop (negative volume, NaN, ...). Message names element/part/cycle.
   virtual std::string health_check(const StepContext& ctx) const { return {}; }
 };

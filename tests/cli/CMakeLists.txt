@@ -36,7 +36,7 @@ foreach(case file_size read_only)
             ${PROJECT_SOURCE_DIR}/decks/verification/taylor_bar/taylor_bar.k)
   set_tests_properties(cli_run_fault_${case} PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${_env}")
 endforeach()
-foreach(case nodes_only far_apart)
+foreach(case nodes_only far_apart stray)
   add_test(NAME cli_run_fault_${case}
     COMMAND ${Python3_EXECUTABLE} ${_cli}/run_faults_test.py $<TARGET_FILE:pontoon> ${_cli}/data ${case})
   set_tests_properties(cli_run_fault_${case} PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "${_env}")

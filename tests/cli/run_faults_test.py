@@ -10,6 +10,8 @@ cases:
   read_only   the output folder is read-only: exit 1 with "<path>/d3hsp: <reason>"
   nodes_only  a deck with nodes and no elements runs and writes its (empty) states
   far_apart   two SPH particles 1e15 m apart: the run ends (no endless output scheduling)
+  stray       an SPH block in free fall with one particle 100 m away: a warning names the
+              particle, the smoothing length is the block's and the fall is the free fall
 """
 import os
 import resource
@@ -122,6 +124,51 @@ def case_far_apart(exe, data):
         print("far_apart: ended, %d states" % len(files))
 
 
+def stray_deck(path):
+    lines = ["*KEYWORD", "*TITLE", "SPH block of 1000 particles, one stray particle 100 m away, gravity",
+             "*CONTROL_TERMINATION", "2.0e-3", "*SECTION_SPH", "         1", "*MAT_NULL",
+             "         1    1000.0     -10.0", "*EOS_GRUNEISEN", "        21    1482.0      1.79", "*PART",
+             "water", "         1         1         1        21", "*DEFINE_CURVE", "1", "0.0,9.81",
+             "100.0,9.81", "*LOAD_BODY_Z", "1,1.0", "*NODE"]
+    n = 0
+    for k in range(10):
+        for j in range(10):
+            for i in range(10):
+                n += 1
+                lines.append("%8d%16.6f%16.6f%16.6f" % (n, 0.005 + 0.01 * i, 0.005 + 0.01 * j, 0.005 + 0.01 * k))
+    n += 1
+    lines.append("%8d%16.6f%16.6f%16.6f" % (n, 100.0, 0.0, 0.0))
+    lines.append("*ELEMENT_SPH")
+    lines += ["%8d%8d%16.6e" % (i, 1, 1.0e-3) for i in range(1, n + 1)]
+    lines += ["*DATABASE_GLSTAT", "2.0e-4", "*END"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def case_stray(exe):
+    with tempfile.TemporaryDirectory() as out:
+        deck = os.path.join(out, "stray.k")
+        stray_deck(deck)
+        p = run(exe, deck, out, timeout=120)
+        if p.returncode != 0:
+            sys.exit("stray-particle deck failed (%d):\n%s%s" % (p.returncode, p.stdout[-2000:], p.stderr[-2000:]))
+        warn = [l for l in p.stdout.splitlines() if l.startswith("warning:") and "isolated" in l]
+        if not warn or "particle 1001" not in warn[0] or "spacing 0.01 " not in warn[0]:
+            sys.exit("no warning naming the stray particle 1001 and the spacing 0.01:\n" + p.stdout[-2000:])
+        if "Warning SPH part 1: 1 isolated" not in open(os.path.join(out, "d3hsp")).read():
+            sys.exit("d3hsp has no warning about the isolated particle")
+        glstat = open(os.path.join(out, "glstat")).read().splitlines()
+        times = [float(l.split()[-1]) for l in glstat if l.strip().startswith("time.")]
+        kes = [float(l.split()[-1]) for l in glstat if l.strip().startswith("kinetic energy")]
+        if len(kes) < 10:
+            sys.exit("expected about 11 glstat blocks, got %d" % len(kes))
+        # free fall of 1001 particles of 1e-3 kg (spacing 0.01 m, rho 1000): KE = m (g t)^2 / 2
+        expected = 0.5 * 1001e-3 * (9.81 * times[-1]) ** 2
+        if abs(kes[-1] - expected) > 0.02 * expected:
+            sys.exit("kinetic energy %.4e at t = %.4e, free fall gives %.4e" % (kes[-1], times[-1], expected))
+        print("stray: warning names particle 1001, kinetic energy %.4e (free fall %.4e)" % (kes[-1], expected))
+
+
 def main():
     exe, data, case = sys.argv[1], sys.argv[2], sys.argv[3]
     deck = sys.argv[4] if len(sys.argv) > 4 else None
@@ -133,6 +180,8 @@ def main():
         case_nodes_only(exe, data)
     elif case == "far_apart":
         case_far_apart(exe, data)
+    elif case == "stray":
+        case_stray(exe)
     else:
         sys.exit("unknown case " + case)
 
