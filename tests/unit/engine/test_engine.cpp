@@ -306,12 +306,18 @@ state::StageRegistry registry_with_push(state::Phase ph, Real f) {
   return r;
 }
 
+/// One elastic hexahedron at rest, run for `cycles` cycles.
+model::Model block_at_rest(std::int64_t cycles) {
+  model::Model m = elastic_block(1, 0);
+  m.termination.endtim = 0;
+  m.termination.endcyc = cycles;
+  return m;
+}
+
 TEST(EnergyGuard, EnergyCreatedFromRestStopsTheRunInTheFirstCycles) {
   // Block at rest (initial energy 0): the old guard, relative to E_initial + W = 0, never looked.
   const auto reg = registry_with_push(state::Phase::InternalForce, 1e3);
-  model::Model m = elastic_block(1, 0);
-  m.termination.endtim = 0;
-  m.termination.endcyc = 500;
+  const model::Model m = block_at_rest(500);
   engine::Simulation sim(m, reg);
   engine::NullSink sink;
   const auto r = sim.run(sink);
@@ -323,9 +329,7 @@ TEST(EnergyGuard, EnergyCreatedFromRestStopsTheRunInTheFirstCycles) {
 
 TEST(EnergyGuard, BookedExternalWorkIsNoCreation) {
   const auto reg = registry_with_push(state::Phase::ExternalForce, 1e3);
-  model::Model m = elastic_block(1, 0);
-  m.termination.endtim = 0;
-  m.termination.endcyc = 500;
+  const model::Model m = block_at_rest(500);
   engine::Simulation sim(m, reg);
   engine::NullSink sink;
   const auto r = sim.run(sink);
@@ -337,9 +341,7 @@ TEST(EnergyGuard, BookedExternalWorkIsNoCreation) {
 
 TEST(EnergyGuard, ZeroBoundsDisableIt) {
   const auto reg = registry_with_push(state::Phase::InternalForce, 1e3);
-  model::Model m = elastic_block(1, 0);
-  m.termination.endtim = 0;
-  m.termination.endcyc = 50;
+  const model::Model m = block_at_rest(50);
   engine::Simulation sim(m, reg);
   engine::NullSink sink;
   engine::RunOptions opt;
@@ -370,9 +372,7 @@ TEST(OutputSchedule, NextOutputTimeOfAHugeJumpIsComputedNotStepped) {
 
 TEST(OutputSchedule, AStepAcrossManyIntervalsWritesOneState) {
   const auto reg = registry();
-  model::Model m = elastic_block(1, 0);
-  m.termination.endtim = 0;
-  m.termination.endcyc = 5;
+  model::Model m = block_at_rest(5);
   m.output.d3plot.dt = 1e-15;  // every step (about 1e-6 s) crosses ~1e9 intervals
   m.output.glstat.dt = 1e-15;
   engine::Simulation sim(m, reg);
@@ -392,9 +392,7 @@ TEST(StopRequest, AStuckCycleEndsTheProcessWithin1s) {
     static std::atomic<bool> stuck{false}, stop{false};
     state::StageRegistry reg = registry();
     reg.add(std::make_unique<OneStageFactory<StuckStage, const std::atomic<bool>*>>(&stuck));
-    model::Model m = elastic_block(1, 0);
-    m.termination.endtim = 0;
-    m.termination.endcyc = 1000000000;
+    const model::Model m = block_at_rest(1000000000);
     engine::Simulation sim(m, reg);
     engine::NullSink sink;
     engine::RunOptions opt;
@@ -428,9 +426,7 @@ TEST(StopRequest, AStuckCycleEndsTheProcessWithin1s) {
 
 TEST(StopRequest, ARunningLoopWritesTheFinalStateAndNoWatchdogFires) {
   const auto reg = registry();
-  model::Model m = elastic_block(1, 0);
-  m.termination.endtim = 0;
-  m.termination.endcyc = 1000000000;
+  const model::Model m = block_at_rest(1000000000);
   engine::Simulation sim(m, reg);
   CountingSink sink;
   std::atomic<bool> stop{false};
