@@ -5,7 +5,9 @@
 #include "io/vtk_series.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <system_error>
@@ -15,6 +17,7 @@
 #include <vtkCompositeDataSet.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -178,7 +181,16 @@ void write_with(vtkXMLWriter* w, vtkDataObject* obj, const fs::path& file) {
   configure(w);
   w->SetInputData(obj);
   w->SetFileName(file.string().c_str());
-  if (w->Write() != 1) throw Error("d3plot output: VTK could not write " + file.string());
+  errno = 0;
+  if (w->Write() != 1 || w->GetErrorCode() != vtkErrorCode::NoError) {
+    const unsigned long code = w->GetErrorCode();
+    const int err = errno;
+    std::string why = err ? std::strerror(err)
+                    : code == vtkErrorCode::OutOfDiskSpaceError ? "out of disk space"
+                    : code == vtkErrorCode::CannotOpenFileError ? "cannot open the file"
+                                                                : "write failed";
+    throw Error("d3plot output: cannot write " + file.string() + ": " + why);
+  }
 }
 
 /// Renames `from` onto `to`, replacing a directory left there by an earlier run.
@@ -203,6 +215,28 @@ std::string xml_escape(const std::string& s) {
   return r;
 }
 
+/// A .vtm of named empty blocks (no data files), with the state's time in its field data.
+void write_empty_multiblock(const state::Frame& f, const fs::path& file) {
+  std::ofstream out(file, std::ios::trunc);
+  char t[64];
+  std::snprintf(t, sizeof t, "%.17g", f.time);
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "  <vtkMultiBlockDataSet>\n";
+  for (std::size_t i = 0; i < f.blocks.size(); ++i)
+    out << "    <DataSet index=\"" << i << "\" name=\"" << xml_escape(f.blocks[i].name) << "\"/>\n";
+  out << "  </vtkMultiBlockDataSet>\n"
+      << "  <FieldData>\n"
+      << "    <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">" << t
+      << "</DataArray>\n"
+      << "    <DataArray type=\"Int64\" Name=\"cycle\" NumberOfTuples=\"1\" format=\"ascii\">" << f.cycle
+      << "</DataArray>\n"
+      << "  </FieldData>\n"
+      << "</VTKFile>\n";
+  out.flush();
+  if (!out) throw Error("d3plot output: cannot write " + file.string() + ": " + std::strerror(errno));
+}
+
 }  // namespace
 
 VtkSeriesWriter::VtkSeriesWriter(fs::path out_dir, std::string base)
@@ -224,6 +258,20 @@ VtkSeriesWriter::VtkSeriesWriter(fs::path out_dir, std::string base)
 }
 
 const VtkSeriesWriter::Entry& VtkSeriesWriter::write(const state::Frame& frame) {
+  try {
+    return write_state(frame);
+  } catch (...) {
+    // A failed state (disk full, ...) leaves no temporary behind; the states listed stay intact.
+    std::error_code ec;
+    char stem_buf[64];
+    std::snprintf(stem_buf, sizeof stem_buf, "_%04zu", entries_.size());
+    fs::remove_all(dir_ / ("." + base_ + stem_buf + ".tmp"), ec);
+    fs::remove(dir_ / ("." + base_ + ".pvd.tmp"), ec);
+    throw;
+  }
+}
+
+const VtkSeriesWriter::Entry& VtkSeriesWriter::write_state(const state::Frame& frame) {
   char stem_buf[64];
   std::snprintf(stem_buf, sizeof stem_buf, "_%04zu", entries_.size());
   const std::string stem = base_ + stem_buf;
@@ -235,8 +283,10 @@ const VtkSeriesWriter::Entry& VtkSeriesWriter::write(const state::Frame& frame) 
 
   if (frame.blocks.size() > 1) multiblock_ = true;
   std::string file;
-  if (!multiblock_ && frame.blocks.size() == 1) {
-    const auto& b = frame.blocks.front();
+  if (!multiblock_ && frame.blocks.size() <= 1) {
+    // No block at all (a deck with nodes and no elements): an empty unstructured grid.
+    const state::FrameBlock none;
+    const auto& b = frame.blocks.empty() ? none : frame.blocks.front();
     auto ds = make_dataset(b, frame);
     if (b.kind == state::FrameBlock::Kind::Points) {
       file = stem + ".vtp";
@@ -258,8 +308,15 @@ const VtkSeriesWriter::Entry& VtkSeriesWriter::write(const state::Frame& frame) 
       mb->GetMetaData(static_cast<unsigned>(i))->Set(vtkCompositeDataSet::NAME(), frame.blocks[i].name.c_str());
     }
     add_time(mb, frame);
-    vtkNew<vtkXMLMultiBlockDataWriter> w;
-    write_with(w, mb, tmp / file);
+    // VTK writes no .vtm when no block has data: the index of empty blocks is written here
+    // instead, in the form VTK's reader takes.
+    const bool any_data = std::any_of(frame.blocks.begin(), frame.blocks.end(),
+                                      [](const state::FrameBlock& b) { return !b.points.empty(); });
+    if (any_data) {
+      vtkNew<vtkXMLMultiBlockDataWriter> w;
+      write_with(w, mb, tmp / file);
+    }
+    if (!fs::exists(tmp / file)) write_empty_multiblock(frame, tmp / file);
     // The pieces live in <stem>/ next to the .vtm, referenced by relative paths.
     if (fs::exists(tmp / stem)) replace(tmp / stem, dir_ / stem);
   }
@@ -286,7 +343,7 @@ void VtkSeriesWriter::write_index() const {
     }
     out << "  </Collection>\n</VTKFile>\n";
     out.flush();
-    if (!out) throw Error("d3plot output: cannot write " + tmp.string());
+    if (!out) throw Error("d3plot output: cannot write " + tmp.string() + ": " + std::strerror(errno));
   }
   replace(tmp, index_path());
 }
