@@ -313,6 +313,7 @@ class OneStageFactory final : public state::StageFactory {
   explicit OneStageFactory(A... a) : args_(a...) {}
   std::string_view name() const override { return "test"; }
   bool needed_by(const model::Model&) const override { return true; }
+  void claim(const model::Model&, state::Claims&) const override {}
   std::vector<std::unique_ptr<state::Stage>> create(const model::Model&, state::State&) const override {
     std::vector<std::unique_ptr<state::Stage>> v;
     v.push_back(std::apply([](auto... a) { return std::make_unique<S>(a...); }, args_));
