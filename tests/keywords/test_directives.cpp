@@ -152,13 +152,13 @@ TEST_F(Directives, IncludePathRelative) {
   EXPECT_EQ(deck.card(*p[0], 0).text("FILENAME"), "lib2");
 }
 
-TEST_F(Directives, IncludeTransformIsKeptNotRead) {
+TEST_F(Directives, IncludeTransformIsReadAndKept) {
+  // The file is read (offsets and factors: test_model IncludeTransform.*) and the block is kept.
   write("t.k", std::string(kTerm) + "       8.0\n");
   Diagnostics d;
   Deck deck = read("*KEYWORD\n*INCLUDE_TRANSFORM\nt.k\n       100\n\n       2.0\n*END\n", d);
   EXPECT_FALSE(d.has_errors()) << all(d);
-  EXPECT_EQ(d.warning_count(), 1u) << all(d);  // variant not supported: one warning
-  EXPECT_TRUE(endtims(deck).empty());
+  EXPECT_EQ(endtims(deck), std::vector<double>{8.0}) << all(d);  // FCTTIM 1: times unscaled
   auto p = find(deck, "*INCLUDE_TRANSFORM");
   ASSERT_EQ(p.size(), 1u);
   EXPECT_TRUE(p[0]->directive);

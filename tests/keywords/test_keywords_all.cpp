@@ -302,7 +302,7 @@ class Generator {
 bool is_directive(const KeywordSchema& ks) {
   const std::string& n = ks.name;
   return n == "*KEYWORD" || n == "*TITLE" || n == "*COMMENT" || n == "*END" || n.rfind("*INCLUDE", 0) == 0 ||
-         n.rfind("*PARAMETER", 0) == 0;
+         n.rfind("*PARAMETER", 0) == 0 || n == "*DEFINE_TRANSFORMATION";
 }
 
 std::string messages(const Diagnostics& d) {
