@@ -459,11 +459,11 @@ def build_table():
     entry("*MAT_NULL", cube(mat=nul, eos=lp), cube(mat=nul.replace("1000.0", "2000.0"), eos=lp), positions,
           "RO doubled on a *MAT_NULL cube")
     entry("*EOS_GRUNEISEN", s, s.sub("1482.0", "3000.0"), positions, "C 1482 -> 3000 (SPH)")
-    entry("*HOURGLASS", c, c.add(kw("*HOURGLASS", (7, 1, 0.3))).sub("1,1,1,0", "1,1,1,0,7"), positions,
-          "HGID 7 (IHQ 1, QM 0.3)")
-    entry("*CONTROL_HOURGLASS", c, c.add(kw("*CONTROL_HOURGLASS", (1, 0.3))), positions, "QH 0.1 -> 0.3")
-    entry("*CONTROL_BULK_VISCOSITY", c, c.add(kw("*CONTROL_BULK_VISCOSITY", (6.0, 0.5))), glstat("internal energy"),
-          "Q1 1.5 -> 6, Q2 0.06 -> 0.5")
+    entry("*HOURGLASS", c, c.add(kw("*HOURGLASS", (7, 1, 0.05))).sub("1,1,1,0", "1,1,1,0,7"), positions,
+          "HGID 7 (IHQ 1, QM 0.05)")
+    entry("*CONTROL_HOURGLASS", c, c.add(kw("*CONTROL_HOURGLASS", (1, 0.05))), positions, "QH 0.1 -> 0.05")
+    entry("*CONTROL_BULK_VISCOSITY", c, c.add(kw("*CONTROL_BULK_VISCOSITY", (2.0, 0.12))), glstat("internal energy"),
+          "Q1 1.5 -> 2, Q2 0.06 -> 0.12")
     entry("*CONTROL_ENERGY", c, c.add(kw("*CONTROL_ENERGY", (2,))), glstat("hourglass energy"), "HGEN 1 -> 2")
     entry("*CONTROL_TERMINATION", c, c.sub("*CONTROL_TERMINATION\n0.05", "*CONTROL_TERMINATION\n0.03"),
           glstat("time"), "ENDTIM 0.05 -> 0.03")
@@ -484,8 +484,11 @@ def build_table():
     entry("*INITIAL_VELOCITY_GENERATION", c, c.add(kw("*INITIAL_VELOCITY_GENERATION", (1, 2, 5.0, 0.0, 0.0, 0.0),
                                                       (0.5, 0.5, 0.5, 0.0, 0.0, 1.0))), positions,
           "part 1 spun at 5 rad/s about z")
-    entry("*DEFINE_BOX", c.add(kw("*INITIAL_VELOCITY_NODE", (1, 0.0, 0.0, 0.0))),
-          c.add(kw("*DEFINE_BOX", (5, -1.0, 2.0, -1.0, 2.0, 0.7, 2.0))).sub("*INITIAL_VELOCITY\n0", "*INITIAL_VELOCITY\n0,0,5"),
+    # Only the top layer moves at the start: a velocity jump across one coarse element, so the
+    # step is cut (TSSFAC 0.3) to keep the first cycles' energy measure within the guard.
+    small = kw("*CONTROL_TIMESTEP", (0.0, 0.3))
+    entry("*DEFINE_BOX", c.add(small, kw("*INITIAL_VELOCITY_NODE", (1, 0.0, 0.0, 0.0))),
+          c.add(small, kw("*DEFINE_BOX", (5, -1.0, 2.0, -1.0, 2.0, 0.7, 2.0))).sub("*INITIAL_VELOCITY\n0", "*INITIAL_VELOCITY\n0,0,5"),
           positions, "initial velocity only inside box 5 (z > 0.7)")
     entry("*BOUNDARY_PRESCRIBED_MOTION_NODE", c.add(CURVE),
           c.add(CURVE, kw("*BOUNDARY_PRESCRIBED_MOTION_NODE", (27, 1, 0, 1, 3.0))), positions,
