@@ -3,6 +3,8 @@
 /// @brief Construction of the sort-based segment grid.
 #include "contact/broad_phase.hpp"
 
+#include "core/diagnostics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -29,6 +31,10 @@ void SegmentGrid::build(const std::vector<Aabb>& boxes, bool two_d) {
   mean /= static_cast<Real>(boxes.size());
   Real span = 0;
   for (int d = 0; d < nd; ++d) span = std::max(span, all_.hi[d] - all_.lo[d]);
+  // A non-finite position (a blown-up node or particle) would make the cell doubling below run
+  // for ever: stop with a diagnosis instead (the engine keeps the last good state written).
+  if (!std::isfinite(span) || !std::isfinite(mean))
+    throw Error("contact search: a segment or a tracked particle has a non-finite position");
   cell_ = mean > 0 ? mean : (span > 0 ? span : Real(1));
   const std::size_t budget = 8 * boxes.size() + 1024;
   for (;;) {

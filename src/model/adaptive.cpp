@@ -11,9 +11,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include <Eigen/Dense>
 
+#include "keyword/limits.hpp"
 #include "model/binders/binder.hpp"
 
 namespace pontoon::model::detail {
@@ -113,6 +116,14 @@ void expand_adaptive_solid_to_sph(BuildContext& ctx) {
 
     const int nq = a.nq;
     const Real nq3 = Real(nq) * nq * nq;
+    const std::uint64_t count = static_cast<std::uint64_t>(parents.size()) * static_cast<std::uint64_t>(nq) * nq * nq;
+    if (count > 0 && count - 1 > keyword::id_span(next_id, std::numeric_limits<Id>::max())) {
+      ctx.diag.error(a.loc, kKeyword, "IPSPH",
+                     fmt::format("the {} generated particles need IDs from {} on, past the largest ID {}: lower the "
+                                 "node and element IDs of the deck",
+                                 count, next_id, std::numeric_limits<Id>::max()));
+      continue;
+    }
     a.sph_part = pi;
     a.first_particle = static_cast<Index>(m.sph.size());
     a.parents = parents;
