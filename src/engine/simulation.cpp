@@ -137,7 +137,8 @@ std::string Simulation::energy_guard_description() const {
   return fmt::format(
       " energy guard: the run stops when 1 + (E_total - E_initial - W_external) / E_scale leaves\n"
       "   [{}, {}] (checked every cycle from the first; E_scale = max over time of\n"
-      "   E_kinetic + E_internal + ... + |W_external|)\n",
+      "   E_kinetic + E_internal + ... + |W_external| and of M |g| L, the work gravity can do\n"
+      "   across the model's initial extent L)\n",
       bound(min_energy_ratio_), bound(max_energy_ratio_));
 }
 
@@ -145,7 +146,23 @@ std::string Simulation::check_energy() {
   // Energy removed by erosion left the system; it was not destroyed by the integration.
   const Real balance = global_.total + global_.eroded_internal;
   const Real ref = initial_total_ + global_.external_work;
-  energy_scale_ = std::max({energy_scale_, std::abs(balance) + std::abs(global_.external_work), std::abs(ref)});
+  // The work gravity can do across the model, M |g| L, bounds the scale from below: a body at
+  // rest under gravity (a settled water column) has almost no kinetic or internal energy, and
+  // round-off in those would otherwise read as energy created.
+  if (model_extent_ < 0) {
+    model_extent_ = 0;
+    if (!model_.nodes.x.empty()) {
+      Vec3 lo = model_.nodes.x[0], hi = lo;
+      for (const Vec3& x : model_.nodes.x) {
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+      }
+      model_extent_ = (hi - lo).norm();
+    }
+  }
+  const Real gravity_scale = std::abs(global_.mass) * state_.body_acceleration.norm() * model_extent_;
+  energy_scale_ = std::max({energy_scale_, std::abs(balance) + std::abs(global_.external_work), std::abs(ref),
+                            std::isfinite(gravity_scale) ? gravity_scale : Real(0)});
   if (!(energy_scale_ > 0)) return {};  // nothing moves, nothing is loaded
   const Real r = 1 + (balance - ref) / energy_scale_;
   guard_ratio_ = r;

@@ -143,6 +143,7 @@ class Simulation {
   Real external_work_ = 0;
   Real initial_total_ = 0;
   bool have_initial_total_ = false;
+  Real model_extent_ = -1;  ///< diagonal of the initial node bounding box (-1: not yet measured)
   Real energy_scale_ = 0;  ///< max over time of |E_total| + |W_ext| and |E_initial + W_ext|
   Real guard_ratio_ = 1;
   Real min_energy_ratio_ = RunOptions{}.min_energy_ratio;
