@@ -13,7 +13,8 @@ if(PONTOON_FUZZ STREQUAL "OFF")
 endif()
 
 find_program(PONTOON_CLANGXX NAMES clang++ clang++-14 clang++-15 clang++-16 clang++-17 clang++-18 clang++-19)
-if(PONTOON_CLANGXX AND NOT DEFINED PONTOON_LIBFUZZER_OK)
+# Probed until it succeeds (a success is cached), so installing libFuzzer later is noticed.
+if(PONTOON_CLANGXX AND NOT PONTOON_LIBFUZZER_OK)
   set(_probe "${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe")
   file(WRITE "${_probe}.cpp"
        "#include <cstddef>\n#include <cstdint>\n"
@@ -22,8 +23,6 @@ if(PONTOON_CLANGXX AND NOT DEFINED PONTOON_LIBFUZZER_OK)
                   RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
   if(_rc EQUAL 0)
     set(PONTOON_LIBFUZZER_OK TRUE CACHE INTERNAL "clang++ links -fsanitize=fuzzer,address,undefined")
-  else()
-    set(PONTOON_LIBFUZZER_OK FALSE CACHE INTERNAL "clang++ links -fsanitize=fuzzer,address,undefined")
   endif()
 endif()
 
