@@ -385,7 +385,7 @@ def classify(run_dir, returncode, stdout, stderr, timed_out=False, bounds=None, 
 # running
 # --------------------------------------------------------------------------------------
 
-def supported_options(pontoon, options=("--quiet", "--allow-ignored")):
+def supported_options(pontoon, options=("--quiet",)):
     """The run options of `options` that the binary accepts: listed in `run --help`, or not
     refused as unknown when given alone (`pontoon run OPTION` without a deck)."""
     ok = []
