@@ -24,24 +24,18 @@ void Diagnostics::warning(SourceLoc loc, std::string keyword, std::string field,
   add(Diagnostic{Severity::Warning, std::move(loc), std::move(keyword), std::move(field), std::move(message)});
 }
 
-namespace {
-
-/// Control characters from a deck (BEL, ESC, NUL...) are shown as \xNN, never sent raw to a
-/// terminal or a log. Tabs and line breaks of multi-line messages are kept.
-void escape_controls(std::string& s) {
+std::string printable(std::string s) {
   bool any = false;
   for (unsigned char c : s) any = any || ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f);
-  if (!any) return;
+  if (!any) return s;
   std::string out;
   out.reserve(s.size() + 8);
   for (unsigned char c : s) {
     if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) out += fmt::format("\\x{:02x}", c);
     else out += static_cast<char>(c);
   }
-  s = std::move(out);
+  return out;
 }
-
-}  // namespace
 
 void Diagnostics::ignored(SourceLoc loc, std::string keyword, std::string field, std::string message) {
   Diagnostic d{Severity::Warning, std::move(loc), std::move(keyword), std::move(field), std::move(message)};
@@ -50,10 +44,10 @@ void Diagnostics::ignored(SourceLoc loc, std::string keyword, std::string field,
 }
 
 void Diagnostics::add(Diagnostic d) {
-  escape_controls(d.loc.file);
-  escape_controls(d.keyword);
-  escape_controls(d.field);
-  escape_controls(d.message);
+  d.loc.file = printable(std::move(d.loc.file));
+  d.keyword = printable(std::move(d.keyword));
+  d.field = printable(std::move(d.field));
+  d.message = printable(std::move(d.message));
   if (d.severity == Severity::Error) ++n_errors_;
   else if (d.ignored) ++n_ignored_;
   items_.push_back(std::move(d));

@@ -57,10 +57,15 @@ class Diagnostics {
   std::size_t n_ignored_ = 0;
 };
 
+/// `s` with control characters (BEL, ESC, NUL, ...) written as \xNN; tabs and line breaks kept.
+/// Every Diagnostic and every Error passes its text through it, so deck text never reaches a
+/// terminal or a log raw.
+std::string printable(std::string s);
+
 /// Exception for unrecoverable failures outside deck reading (I/O, internal errors).
 class Error : public std::exception {
  public:
-  explicit Error(std::string msg) : msg_(std::move(msg)) {}
+  explicit Error(std::string msg) : msg_(printable(std::move(msg))) {}
   const char* what() const noexcept override { return msg_.c_str(); }
 
  private:

@@ -153,6 +153,14 @@ TEST_F(DeckFiles, ControlCharactersEscaped) {
   EXPECT_TRUE(kw) << all(d);
 }
 
+// Failures outside deck reading (I/O errors naming a path from the deck) are escaped too.
+TEST(Printable, ErrorMessagesEscapeControlCharacters) {
+  const Error e(std::string("cannot create out/\x1b[2Jd3hsp: Permission denied\nline two\tend"));
+  EXPECT_STREQ(e.what(), "cannot create out/\\x1b[2Jd3hsp: Permission denied\nline two\tend");
+  EXPECT_EQ(printable("plain"), "plain");
+  EXPECT_EQ(printable(std::string("a\0b", 3)), "a\\x00b");
+}
+
 // An *INCLUDE whose file names are all commented out is an empty include (LS-DYNA reads it).
 TEST_F(DeckFiles, IncludeWithOnlyComments) {
   Diagnostics d;
