@@ -22,6 +22,15 @@ foreach(tool IN ITEMS water_entry wedge_deck gen_big_deck
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
+# mesh_study: the three-grid analysis on synthetic data and a stand-in generator and solver
+# (mesh_fake_solver.py); standard library and python3-matplotlib only
+add_test(NAME tools.mesh_study
+         COMMAND ${PONTOON_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_study.py)
+set_tests_properties(tools.mesh_study PROPERTIES
+  LABELS tools
+  TIMEOUT 120
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # wedge_snapshots draws a tiny real run: the solver comes from the build
 set(_snap_env "PYTHONDONTWRITEBYTECODE=1")
 if(TARGET pontoon)
