@@ -29,6 +29,7 @@ import subprocess
 import time
 
 from . import lsdyna_ascii as la
+from . import solver_run
 
 SAFETY_FACTOR = 1.25
 DEFAULT_ORDER_RANGE = (0.5, 6.0)
@@ -436,9 +437,7 @@ def _safe(text):
     return re.sub(r"[^A-Za-z0-9.+-]", "_", text)
 
 
-def _tail(text, lines=3):
-    rows = [ln.strip() for ln in (text or "").splitlines() if ln.strip()]
-    return " | ".join(rows[-lines:])
+_tail = solver_run.tail
 
 
 def run_level(lv, template, out_dir, pontoon, threads=1, timeout=None, log=None):
@@ -462,30 +461,12 @@ def run_level(lv, template, out_dir, pontoon, threads=1, timeout=None, log=None)
             "exit %d" % proc.returncode if proc.returncode else "wrote no deck",
             _tail(proc.stderr) or _tail(proc.stdout) or "no output")
         return lv
-    os.makedirs(run_dir, exist_ok=True)
-    cmd = [pontoon, "run", deck, "-o", run_dir, "--quiet", "--threads", str(threads)]
-    lv["run_command"] = shlex.join(cmd)
     if log:
-        log("mesh_study: level %d: %s\n" % (lv["level"], lv["run_command"]))
-    t0 = time.monotonic()
-    try:
-        with open(os.path.join(run_dir, "pontoon.log"), "w") as out:
-            proc = subprocess.run(cmd, stdout=out, stderr=subprocess.PIPE, text=True,
-                                  timeout=timeout)
-    except subprocess.TimeoutExpired:
-        lv["wall_s"] = time.monotonic() - t0
-        lv["error"] = "solver timed out after %.0f s (--timeout)" % timeout
-        return lv
-    except OSError as e:
-        lv["error"] = "cannot start %s: %s" % (pontoon, e)
-        return lv
-    lv["wall_s"] = time.monotonic() - t0
-    with open(os.path.join(run_dir, "pontoon.log"), "a") as out:
-        out.write(proc.stderr or "")
-    if proc.returncode != 0:
-        what = ("solver killed by signal %d" % -proc.returncode if proc.returncode < 0
-                else "solver exit %d" % proc.returncode)
-        lv["error"] = "%s: %s" % (what, _tail(proc.stderr) or "no diagnosis")
+        log("mesh_study: level %d: %s run %s\n" % (lv["level"], pontoon, deck))
+    r = solver_run.run_solver(pontoon, deck, run_dir, ("--quiet", "--threads", str(threads)), timeout)
+    lv["run_command"], lv["wall_s"] = r["command"], r["wall_s"]
+    if r["error"]:
+        lv["error"] = r["error"]
         return lv
     lv["status"] = "ok"
     return lv

@@ -15,6 +15,7 @@ import subprocess
 import sys
 import time
 
+from . import solver_run
 from . import wedge as wedge_deck
 from . import wedge_compare as wc
 
@@ -114,9 +115,7 @@ def check_variant(tool_dir, v):
     return None
 
 
-def _tail(text, lines=3):
-    rows = [ln.strip() for ln in (text or "").splitlines() if ln.strip()]
-    return " | ".join(rows[-lines:])
+_tail = solver_run.tail
 
 
 def generate_deck(tool_dir, v, deck):
@@ -153,40 +152,12 @@ def run_variant(v, out_dir, pontoon, tool_dir, timeout=None, window=wc.DEFAULT_W
     if dry_run:
         rec["status"] = "not run"
         return rec
-    os.makedirs(run_dir, exist_ok=True)
-    cmd = [pontoon, "run", deck, "-o", run_dir]
-    rec["run_command"] = shlex.join(cmd)
     if log:
-        log("wedge_study: %s: %s\n" % (v["name"], rec["run_command"]))
-    t0 = time.monotonic()
-    try:
-        with open(os.path.join(run_dir, "pontoon.log"), "w") as out:
-            proc = subprocess.run(cmd, stdout=out, stderr=subprocess.PIPE, text=True,
-                                  timeout=timeout)
-    except subprocess.TimeoutExpired:
-        rec["wall_s"] = time.monotonic() - t0
-        rec["error"] = "timed out after %.0f s (--timeout)" % timeout
-        return rec
-    except OSError as e:
-        rec["error"] = "cannot start %s: %s" % (pontoon, e)
-        return rec
-    rec["wall_s"] = time.monotonic() - t0
-    with open(os.path.join(run_dir, "pontoon.log"), "a") as out:
-        out.write(proc.stderr or "")
-    if proc.returncode != 0:
-        if proc.returncode < 0:
-            import signal
-            try:
-                name = signal.Signals(-proc.returncode).name
-            except ValueError:
-                name = "signal %d" % -proc.returncode
-            what = "solver killed by %s" % name
-        else:
-            what = "solver exit %d" % proc.returncode
-        if _tail(proc.stderr):
-            rec["error"] = "%s: %s" % (what, _tail(proc.stderr))
-        else:
-            rec["error"] = "%s; last output: %s" % (what, _tail(_read(run_dir)) or "none")
+        log("wedge_study: %s: %s run %s -o %s\n" % (v["name"], pontoon, deck, run_dir))
+    r = solver_run.run_solver(pontoon, deck, run_dir, (), timeout)
+    rec["run_command"], rec["wall_s"] = r["command"], r["wall_s"]
+    if r["error"]:
+        rec["error"] = r["error"]
         return rec
     try:
         c = wc.compare(run_dir, deck=deck, window=window, plot_dir=run_dir)
@@ -204,14 +175,6 @@ def run_variant(v, out_dir, pontoon, tool_dir, timeout=None, window=wc.DEFAULT_W
         rec["particles"] = c["particles"]
     rec["status"] = "ok"
     return rec
-
-
-def _read(run_dir):
-    try:
-        with open(os.path.join(run_dir, "pontoon.log")) as fh:
-            return fh.read()[-2000:]
-    except OSError:
-        return ""
 
 
 # --------------------------------------------------------------------------------------
