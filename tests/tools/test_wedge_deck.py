@@ -281,6 +281,26 @@ class TestSchemes(DeckCase):
         self.assertAlmostEqual(float(self.card(b, "MAT_RIGID")[2]), 1e8 * (150 / 1647.0) ** 2,
                                delta=1e2)
 
+    def test_sound_speed_auto(self):
+        # constant drive, no gravity: the largest speed is Wagner's jet (pi/2) V cot(beta)
+        for deadrise, v in ((30.0, 1.281), (10.0, 2.0)):
+            _, b = self.make("a.k", ["--dim", "2", "--scheme", "initial", "--dense-dx", "0.004",
+                                     "--deadrise", str(deadrise), "--velocity", str(v),
+                                     "--drive", "constant", "--sound-speed", "auto"])
+            expected = 10.0 * 0.5 * math.pi * v / math.tan(math.radians(deadrise))
+            c = float(self.card(b, "EOS_GRUNEISEN")[1])
+            # rounded up to four significant digits
+            self.assertGreaterEqual(c, expected)
+            self.assertLess(c, expected * (1.0 + 1e-3))
+        # a steep wedge: the jet is slower than the wedge; free drop with gravity over 0.05 s
+        _, b = self.make("a.k", ["--dim", "2", "--scheme", "initial", "--dense-dx", "0.004",
+                                 "--deadrise", "70", "--velocity", "1.0", "--end-time", "0.05",
+                                 "--sound-speed", "auto"])
+        expected = 10.0 * (1.0 + 9.81 * 0.05)
+        c = float(self.card(b, "EOS_GRUNEISEN")[1])
+        self.assertGreaterEqual(c, expected)
+        self.assertLess(c, expected * (1.0 + 1e-3))
+
     def test_bulk_viscosity(self):
         _, b = self.make("v.k", ["--dim", "2", "--scheme", "initial", "--dense-dx", "0.004",
                                  "--bulk-viscosity", "0.3,0.01"])

@@ -55,6 +55,25 @@ def wetting_factor(model, deadrise_deg):
     raise ValueError("unknown water-entry model %r" % (model,))
 
 
+def jet_tip_speed(deadrise_deg, velocity):
+    """Wagner's speed of the spray root along the face, (pi / 2) V cot(beta): the speed the
+    jet leaves at, for a wedge entering at `velocity` (m/s)."""
+    return wetting_factor("wagner", deadrise_deg) * velocity
+
+
+MACH_FACTOR = 10.0  # c0 = 10 x the largest flow speed: Mach 0.1, density varies under 1 %
+
+
+def mach_sound_speed(deadrise_deg, velocity, end_time=0.0, gravity=0.0):
+    """(c0, speed): the Mach-number sound speed c0 = MACH_FACTOR x the largest expected flow
+    speed, the larger of the body speed and the Wagner jet speed.  The body speed is `velocity`,
+    or velocity + gravity x end_time when gravity is on (a free fall that the water does not
+    slow: an upper bound of the speed reached by the end time)."""
+    speed = velocity + max(0.0, gravity) * max(0.0, end_time)
+    largest = max(speed, jet_tip_speed(deadrise_deg, speed))
+    return MACH_FACTOR * largest, largest
+
+
 class Wedge:
     """Free-falling rigid wedge.
 

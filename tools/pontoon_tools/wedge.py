@@ -17,6 +17,7 @@ shell part through the keel point (0, 0) that only moves vertically.
 import math
 
 from . import kfile
+from . import water_entry
 
 # --------------------------------------------------------------------------------------
 # Defaults: the thesis wedge, tank and water
@@ -180,7 +181,12 @@ class WedgeModel:
         self.gravity = (drive == "free") if gravity is None else bool(gravity)
         self.particles = particles
         self.water = dict(WATER)
-        if sound_speed is not None:
+        # sound_speed: None (Hertel's C), a number, or "auto" (the Mach rule, mach_sound_speed)
+        self.sound_speed_auto = sound_speed == "auto"
+        self.mach_speed = None
+        if self.sound_speed_auto:
+            self.water["C"], self.mach_speed = self.mach_sound_speed()
+        elif sound_speed is not None:
             self.water["C"] = float(sound_speed)
         self.sound_speed_given = sound_speed is not None
         # (Q1, Q2) of *CONTROL_BULK_VISCOSITY, or None: no card, LS-DYNA's defaults
@@ -188,6 +194,19 @@ class WedgeModel:
             float(q) for q in bulk_viscosity)
         self.warnings = []
         self._validate_and_resolve(thickness, dense_size, dense_dx, coarse_dx)
+
+    def mach_sound_speed(self):
+        """(C, speed): the Mach-number sound speed of --sound-speed auto, 10 x the largest
+        expected flow speed (water_entry.mach_sound_speed: the entry speed, grown by gravity
+        over the end time for a free drop, or Wagner's jet speed (pi / 2) V cot(beta) if
+        larger), rounded up to four significant digits so that the deck holds it exactly."""
+        if not 0.0 < self.deadrise < 90.0 or not self.velocity > 0.0:
+            raise DeckError("--sound-speed auto needs 0 < --deadrise < 90 and a positive "
+                            "--velocity")
+        g = GRAVITY if (self.gravity and self.drive == "free") else 0.0
+        c0, speed = water_entry.mach_sound_speed(self.deadrise, self.velocity, self.end_time, g)
+        scale = 10.0 ** (math.floor(math.log10(c0)) - 3)
+        return math.ceil(c0 / scale - 1e-9) * scale, speed
 
     # ----------------------------------------------------------------------------------
     def _validate_and_resolve(self, thickness, dense_size, dense_dx, coarse_dx):
@@ -709,9 +728,8 @@ class DeckWriter:
         lines += [
             "water:    *MAT_NULL RO %g PC %g MU %g; *EOS_GRUNEISEN C %g%s S1 %g S2 %g S3 %g "
             "GAMAO %g A %g E0 %g" % (
-                w["rho"], w["PC"], w["MU"], w["C"], " (reduced, --sound-speed)"
-                if m.sound_speed_given else " (Hertel)", w["S1"], w["S2"], w["S3"], w["GAMAO"],
-                w["A"], w["E0"]),
+                w["rho"], w["PC"], w["MU"], w["C"], self._sound_speed_note(),
+                w["S1"], w["S2"], w["S3"], w["GAMAO"], w["A"], w["E0"]),
             "tank:     %s m (L x W x H); modelled water %.6g x %.6g m%s (half length x depth, "
             "depth a whole number of %.6g m spacings)" % (
                 "x".join("%.6g" % t for t in m.tank), m.x_tank, m.depth,
@@ -780,6 +798,13 @@ class DeckWriter:
         text = "".join(c + "\n" for ln in lines for c in kfile.comment_lines(ln))
         params = "".join(ln + "\n" for ln in params_comment_lines(self.parameters(counts)))
         return text + params + "$\n"
+
+    def _sound_speed_note(self):
+        m = self.m
+        if m.sound_speed_auto:
+            return (" (Mach rule, --sound-speed auto: 10 x the largest expected speed %.4g m/s, "
+                    "max of the entry speed and the Wagner jet (pi/2) V cot(beta))" % m.mach_speed)
+        return " (reduced, --sound-speed)" if m.sound_speed_given else " (Hertel)"
 
     def parameters(self, counts):
         """The deck's parameters as a JSON-ready dict (read back by read_deck_parameters)."""
