@@ -227,6 +227,7 @@ int cmd_run(int argc, char** argv) {
   }
   fmt::print("energies: kinetic {:.6e}  internal {:.6e}  hourglass {:.6e}  external work {:.6e}  ratio {:.6f}\n",
              g.kinetic, g.internal, g.hourglass, g.external_work, g.energy_ratio);
+  for (const auto& line : r.summary) fmt::print("{}{}\n", line.warning ? "warning: " : "", line.text);
   if (r.error()) {
     fmt::print(stderr, "pontoon run: {}: {}\n", engine::termination_name(r.reason), r.message);
     return 1;

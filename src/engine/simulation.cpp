@@ -532,6 +532,12 @@ RunResult Simulation::run(OutputSink& sink, const RunOptions& opt) {
       std::fflush(opt.log);
     }
   }
+  result_.summary.clear();
+  for (const auto& st : schedule_.stages())
+    for (auto& line : st->run_summary()) {
+      if (line.warning) sink.warning(line.text); else sink.note(line.text);
+      result_.summary.push_back(std::move(line));
+    }
   result_.cycles = cycle_;
   result_.time = time_;
   result_.wall_s = elapsed();

@@ -56,6 +56,8 @@ struct RunResult {
   std::int64_t cycles = 0;
   Real time = 0;
   double wall_s = 0;
+  /// The stages' end-of-run lines (Stage::run_summary), also handed to the sink.
+  std::vector<state::Stage::SummaryLine> summary;
   /// Normal termination (end time or cycle count reached, or an interrupt honoured cleanly).
   bool normal() const {
     return reason == Termination::EndTime || reason == Termination::EndCycle ||

@@ -8,6 +8,10 @@
 #include "sph/register.hpp"
 #include "state/state.hpp"
 
+#include <cmath>
+
+#include <fmt/format.h>
+
 namespace pontoon::sph {
 
 namespace {
@@ -79,21 +83,46 @@ class ForceStage final : public state::Stage {
 
 class UpdateStage final : public state::Stage {
  public:
-  explicit UpdateStage(std::shared_ptr<System> s) : sys_(std::move(s)) {}
+  UpdateStage(const model::Model& m, std::shared_ptr<System> s) : m_(m), sys_(std::move(s)) {}
   std::string_view name() const override { return "sph.update"; }
   state::Phase phase() const override { return state::Phase::Update; }
   void run(state::StepContext& ctx) override {
     // Same central difference as the engine's nodes: v^{n+1/2} = v^{n-1/2} + dt_velocity a^n,
     // x^{n+1} = x^n + dt v^{n+1/2}.
     const Real dtv = ctx.dt_velocity > 0 ? ctx.dt_velocity : ctx.dt;
-    sys_->update(dtv, ctx.dt, ctx.state->body_acceleration, ctx.time);
+    sys_->update(dtv, ctx.dt, ctx.state->body_acceleration, ctx.time, ctx.cycle);
   }
+  std::vector<SummaryLine> run_summary() const override { return mach_summary(m_, *sys_); }
 
  private:
+  const model::Model& m_;
   std::shared_ptr<System> sys_;
 };
 
 }  // namespace
+
+std::vector<state::Stage::SummaryLine> mach_summary(const model::Model& m, const System& sys) {
+  std::vector<state::Stage::SummaryLine> out;
+  const auto& rec = sys.mach_records();
+  const auto& parts = sys.parts();
+  for (std::size_t p = 0; p < rec.size() && p < parts.size() && p < m.parts.size(); ++p) {
+    const MachRecord& r = rec[p];
+    if (!parts[p].is_sph || parts[p].inv_c0_sq <= 0 || r.cycle < 0) continue;
+    const Real c0 = 1 / std::sqrt(parts[p].inv_c0_sq);
+    const long long pid = static_cast<long long>(m.parts[p].id);
+    out.push_back({fmt::format("SPH part {}: largest Mach number {:.4e} (|v| {:.4e} / c0 {:.4e}) at t = "
+                               "{:.6e}, cycle {}, particle {}",
+                               pid, r.mach, r.speed, c0, r.time, r.cycle, static_cast<long long>(r.id)),
+                   false});
+    if (r.mach > kMachWarning)
+      out.push_back({fmt::format("SPH part {}: Mach number {:.4f} exceeds {}: density variations above 1 %: "
+                                 "the sound speed is too low for this flow; use c0 >= 10 x the largest speed "
+                                 "({:.4e} m/s here)",
+                                 pid, r.mach, kMachWarning, 10 * r.speed),
+                     true});
+  }
+  return out;
+}
 
 bool SphFactory::needed_by(const model::Model& m) const { return m.sph.size() > 0; }
 
@@ -110,7 +139,7 @@ std::vector<std::unique_ptr<state::Stage>> SphFactory::create(const model::Model
   std::vector<std::unique_ptr<state::Stage>> out;
   out.push_back(std::make_unique<NeighbourStage>(sys));
   out.push_back(std::make_unique<ForceStage>(sys));
-  out.push_back(std::make_unique<UpdateStage>(sys));
+  out.push_back(std::make_unique<UpdateStage>(m, sys));
   if (!m.sph_to_sph_couplings.empty()) out.push_back(make_coupling_stage(m, sys));  // ContactForce
   return out;
 }

@@ -134,6 +134,10 @@ struct System::Impl {
   };
   std::vector<BandPairs> band_pairs;  ///< one per slab
   std::vector<Real> work_blocks;      ///< update: body-force work per block of 4096 particles
+  /// update: per thread and part, the largest Mach^2 of the thread's particles and its storage
+  /// index (threads kMachStride(parts) apart, a cache line at least)
+  struct MachCand { Real m2; std::size_t k; };
+  std::vector<MachCand> mach_cand;
   std::vector<Real> shepard;          ///< interface_solve: sum_j V_j W_ij (self included) of the band
   std::vector<Real> band_sum;         ///< interface_solve: sum of V_j W_ij over each particle's band pairs
   /// interface_solve: union-find parents (per active particle), the connected part of each band
@@ -204,6 +208,8 @@ System::System(const model::Model& m, std::shared_ptr<state::ParticleSet> ps, Op
         pp.eos.kind = EosModel::Kind::Gruneisen; pp.eos.gr = *gr;
       }
     }
+    const Real c0sq = pp.eos.reference_c2();
+    pp.inv_c0_sq = c0sq > 0 ? 1 / c0sq : 0;
     if (part.hourglass >= 0 && part.hourglass < static_cast<Index>(m.hourglass.size()) && !av_from_part) {
       alpha_ = m.hourglass[static_cast<std::size_t>(part.hourglass)].q2;
       beta_ = m.hourglass[static_cast<std::size_t>(part.hourglass)].q1;
@@ -1776,7 +1782,7 @@ void System::density_d() {
 // ---------------------------------------------------------------------------------------------
 
 template <int D>
-void System::update_d(Real dt_v, Real dt_x, const Vec3& g, Real time) {
+void System::update_d(Real dt_v, Real dt_x, const Vec3& g, Real time, std::int64_t cycle) {
   auto& P = *ps_;
   auto& I = *impl_;
   const auto na = static_cast<std::int64_t>(P.n_active);
@@ -1830,7 +1836,17 @@ void System::update_d(Real dt_v, Real dt_x, const Vec3& g, Real time) {
   const PartParams* parts = parts_.data();
   const SymmetryPlane* planes = planes_.data();
   const int npl = static_cast<int>(planes_.size());
-#pragma omp parallel for schedule(static) reduction(max : vmax2, dhmax) reduction(+ : deact, corrections)
+  // Largest Mach^2 per part and thread, ties to the lowest storage index (static schedule:
+  // each thread's indices ascend), merged below in thread order: the same for any thread count.
+  const std::size_t np = parts_.size();
+  const std::size_t mstride = np + 4;  // 16-byte entries: threads a cache line apart
+  const auto nthreads = static_cast<std::size_t>(omp_get_max_threads());
+  I.mach_cand.assign(nthreads * mstride, Impl::MachCand{-1, 0});
+  Impl::MachCand* const mach_cand = I.mach_cand.data();
+#pragma omp parallel reduction(max : vmax2, dhmax) reduction(+ : deact, corrections)
+  {
+  Impl::MachCand* const mc = mach_cand + static_cast<std::size_t>(omp_get_thread_num()) * mstride;
+#pragma omp for schedule(static) nowait
   for (std::int64_t i = 0; i < na; ++i) {
     const auto ii = static_cast<std::size_t>(i);
     if (driven[ii]) continue;
@@ -1874,6 +1890,23 @@ void System::update_d(Real dt_v, Real dt_x, const Vec3& g, Real time) {
       for (int d = 0; d < D; ++d) if (x[d] < box->min[d] || x[d] > box->max[d]) kill = true;
     if (kill) { P.active[ii] = state::kParticleInactive; ++deact; }
     vmax2 = std::max(vmax2, sp2);
+    const Real m2 = sp2 * pp.inv_c0_sq;
+    Impl::MachCand& cand = mc[P.part[ii]];
+    if (m2 > cand.m2) cand = {m2, ii};
+  }
+  }
+  if (mach_.size() != np) mach_.assign(np, MachRecord{});
+  for (std::size_t pi = 0; pi < np; ++pi) {
+    Impl::MachCand best{-1, 0};
+    for (std::size_t t = 0; t < nthreads; ++t) {
+      const Impl::MachCand& c = mach_cand[t * mstride + pi];
+      if (c.m2 > best.m2 || (c.m2 == best.m2 && c.m2 >= 0 && c.k < best.k)) best = c;
+    }
+    if (best.m2 < 0) continue;  // no free particle of this part was updated
+    MachRecord& r = mach_[pi];
+    const Real mach = std::sqrt(best.m2);
+    if (r.cycle < 0 || mach > r.mach)
+      r = {mach, P.v[best.k].norm(), P.id[best.k], time, cycle};
   }
   drift_ += std::sqrt(vmax2) * dt_x;
   h_growth_ += dhmax;
@@ -1882,10 +1915,10 @@ void System::update_d(Real dt_v, Real dt_x, const Vec3& g, Real time) {
   if (deact) { stats_.deactivated += deact; need_rebuild_ = true; }
 }
 
-void System::update(Real dt_v, Real dt_x, const Vec3& g, Real time) {
+void System::update(Real dt_v, Real dt_x, const Vec3& g, Real time, std::int64_t cycle) {
   g_ = g;
   if (dim_ == 2) g_[2] = 0;
-  if (dim_ == 2) update_d<2>(dt_v, dt_x, g, time); else update_d<3>(dt_v, dt_x, g, time);
+  if (dim_ == 2) update_d<2>(dt_v, dt_x, g, time, cycle); else update_d<3>(dt_v, dt_x, g, time, cycle);
 }
 
 Real System::stable_dt(Id* id) const {

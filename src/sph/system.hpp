@@ -38,6 +38,20 @@ struct PartParams {
   kernels::material::NullParams null;    ///< MAT_NULL parameters (pc = -inf if not MAT_NULL)
   int kernel = 0;                        ///< SPHKERN
   EosModel eos;
+  /// 1 / c0^2 of the EOS reference sound speed (Gruneisen C, sqrt(C1 / rho0) of the linear
+  /// polynomial) for the Mach number |v| / c0; 0 without an EOS.
+  Real inv_c0_sq = 0;
+};
+
+/// The largest Mach number |v| / c0 of a part's active free particles over the run (c0 of
+/// PartParams::inv_c0_sq, v = v^{n+1/2} of the update of cycle n at t^n): where and when first
+/// reached. cycle < 0: no particle of the part has been updated yet.
+struct MachRecord {
+  Real mach = 0;
+  Real speed = 0;
+  Id id = 0;                 ///< particle NID
+  Real time = 0;
+  std::int64_t cycle = -1;
 };
 
 /// Smoothing length of a pair: max(h_i, h_j) (default; keeps a coarse particle's kernel
@@ -111,8 +125,11 @@ class System {
   void pre_step(Real time);
   /// Density rate, force, energy rate of every active particle.
   void interact();
-  /// Central-difference update: v += (f/m + g) dt_v, x += v dt_x, rho, e, h, p, c; deactivation.
-  void update(Real dt_v, Real dt_x, const Vec3& g, Real time);
+  /// Central-difference update: v += (f/m + g) dt_v, x += v dt_x, rho, e, h, p, c; deactivation;
+  /// the largest Mach number per part (mach_records(), stamped with `time` and `cycle`).
+  void update(Real dt_v, Real dt_x, const Vec3& g, Real time, std::int64_t cycle = 0);
+  /// Per dense part index: the largest Mach number of its particles so far (MachRecord).
+  const std::vector<MachRecord>& mach_records() const { return mach_; }
   /// min over active particles of h / (c + |v|); `id` gets the particle NID.
   Real stable_dt(Id* id) const;
 
@@ -166,7 +183,7 @@ class System {
   template <int D> void density_d();
   template <int D, class K, bool Multi> void density_k();
   template <int D, class K> void interface_solve();
-  template <int D> void update_d(Real dt_v, Real dt_x, const Vec3& g, Real time);
+  template <int D> void update_d(Real dt_v, Real dt_x, const Vec3& g, Real time, std::int64_t cycle);
   void refresh_ghosts();
   void make_ghosts(Real reach);
   void hydrostatic_init(const Vec3& g);
@@ -203,6 +220,7 @@ class System {
   Stats stats_;
   std::int64_t aa_build_ = -1;   ///< neighbour build the interface vectors a_i belong to
   std::unique_ptr<StressPass> stress_;  ///< only for MU > 0 or strength materials
+  std::vector<MachRecord> mach_;  ///< mach_records()
 };
 
 }  // namespace pontoon::sph

@@ -80,6 +80,13 @@ class Stage {
   virtual void contribute_history(HistorySample& h) const {}
   /// Warnings found by initialize() (isolated particles, ...); the engine reports them once.
   virtual std::vector<std::string> warnings() const { return {}; }
+  /// Lines for the end of the run (d3hsp and the terminal), e.g. the largest Mach number reached;
+  /// `warning` lines are counted as d3hsp warnings. Collected once, after the last cycle.
+  struct SummaryLine {
+    std::string text;
+    bool warning = false;
+  };
+  virtual std::vector<SummaryLine> run_summary() const { return {}; }
   /// Non-empty: the run must stop (negative volume, NaN, ...). Message names element/part/cycle.
   virtual std::string health_check(const StepContext& ctx) const { return {}; }
 };

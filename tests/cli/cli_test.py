@@ -149,6 +149,56 @@ def case_ignored(exe, data):
         expect("ignored inputs (--allow-ignored): 3 input(s)" in log and "SPHKERN = 2" in log, "d3hsp lists them")
 
 
+MACH_DECK = """*KEYWORD
+*TITLE
+3 x 3 SPH particles moving at 2 m/s: Mach 2 / C
+*CONTROL_TERMINATION
+2.0e-4
+*SECTION_SPH
+         1
+*MAT_NULL
+         1    1000.0     -10.0
+*EOS_GRUNEISEN
+        21{c:>10}       0.0
+*PART
+water
+         1         1         1        21
+*NODE
+{nodes}*ELEMENT_SPH
+{sph}*INITIAL_VELOCITY_GENERATION
+         1         2       0.0       2.0       0.0       0.0         0         0
+       0.0       0.0       0.0       0.0       0.0       0.0         0         0
+*DATABASE_GLSTAT
+    1.0e-4
+*END
+"""
+
+
+def case_run_mach(exe, data):
+    """d3hsp and the terminal report the largest Mach number, with a warning above 0.1."""
+    nodes = "".join("%8d%16.8e%16.8e%16.8e\n" % (3 * j + i + 1, 0.01 * i, 0.01 * j, 0.0)
+                    for j in range(3) for i in range(3))
+    sph = "".join("%8d%8d%16.8e\n" % (k, 1, 1.0e-3) for k in range(1, 10))
+    for c, warn in (("10.0", True), ("1482.0", False)):
+        with tempfile.TemporaryDirectory() as tmp:
+            deck = os.path.join(tmp, "mach.k")
+            with open(deck, "w") as f:
+                f.write(MACH_DECK.format(c=c, nodes=nodes, sph=sph))
+            rc, out, err = run(exe, "run", deck, "-o", tmp, "--quiet", "--threads", "1")
+            print(out, err)
+            expect(rc == 0, f"run mach.k (C = {c}): exit {rc}, expected 0")
+            with open(os.path.join(tmp, "d3hsp"), encoding="utf-8", errors="replace") as f:
+                log = f.read()
+            mach = 2.0 / float(c)
+            line = "SPH part 1: largest Mach number %.4e (|v| 2.0000e+00 / c0 %.4e)" % (mach, float(c))
+            expect(line in log, f"d3hsp has the Mach line {line!r}")
+            expect(line in out, "the terminal has the Mach line")
+            warned = "*** Warning SPH part 1: Mach number" in log
+            expect(warned == warn and ("density variations above 1 %" in log) == warn,
+                   f"d3hsp Mach warning for C = {c}: {warned}, expected {warn}")
+            expect(("warning: SPH part 1: Mach number" in out) == warn, "terminal warning")
+
+
 CASES = {k[5:]: v for k, v in globals().items() if k.startswith("case_")}
 
 if __name__ == "__main__":
