@@ -124,13 +124,7 @@ def write_deck(model, fh, command=""):
     d.keyword("SECTION_SPH")
     d.card(["SECID", "CSLH", "HMIN", "HMAX", "SPHINI", "DEATH", "START", "SPHKERN"],
            [1, 1.2, 0.2, 2.0, 0.0, 1.0e20, 0.0, 0])
-    d.keyword("MAT_NULL")
-    d.card(["MID", "RO", "PC", "MU", "TEROD", "CEROD", "YM", "PR"],
-           [1, w["rho"], w["PC"], w["MU"], 0.0, 0.0, 0.0, 0.0])
-    d.keyword("EOS_GRUNEISEN")
-    d.card(["EOSID", "C", "S1", "S2", "S3", "GAMAO", "A", "E0"],
-           [1, w["C"], w["S1"], w["S2"], w["S3"], w["GAMAO"], w["A"], w["E0"]])
-    d.card(["V0"], [w["V0"]])
+    wedge.write_water(d, w, mid=1, eosid=1)
     d.keyword("BOUNDARY_SPH_SYMMETRY_PLANE")
     d.raw("$#     vtx       vty       vtz       vhx       vhy       vhz")
     up = (0.0, 0.0, 1.0) if m.dim == 3 else (0.0, 1.0, 0.0)

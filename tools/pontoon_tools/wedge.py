@@ -545,6 +545,17 @@ class WedgeModel:
 # Deck writer
 # --------------------------------------------------------------------------------------
 
+def write_water(d, w, mid, eosid):
+    """*MAT_NULL `mid` and *EOS_GRUNEISEN `eosid` of the water properties `w` (see WATER)."""
+    d.keyword("MAT_NULL")
+    d.card(["MID", "RO", "PC", "MU", "TEROD", "CEROD", "YM", "PR"],
+           [mid, w["rho"], w["PC"], w["MU"], 0.0, 0.0, 0.0, 0.0])
+    d.keyword("EOS_GRUNEISEN")
+    d.card(["EOSID", "C", "S1", "S2", "S3", "GAMAO", "A", "E0"],
+           [eosid, w["C"], w["S1"], w["S2"], w["S3"], w["GAMAO"], w["A"], w["E0"]])
+    d.card(["V0"], [w["V0"]])
+
+
 def _plane(deck_lines, point, normal, text):
     deck_lines.append("$ " + text)
     hx, hy, hz = (p + n for p, n in zip(point, normal))
@@ -913,13 +924,7 @@ class DeckWriter:
                        [4, 13, 1.0, 2, 1, 0, 0, 1])
                 d.card(["T1", "T2", "T3", "T4", "NLOC", "MAREA", "IDOF", "EDGSET"],
                        [1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0])
-        d.keyword("MAT_NULL")
-        d.card(["MID", "RO", "PC", "MU", "TEROD", "CEROD", "YM", "PR"],
-               [2, w["rho"], w["PC"], w["MU"], 0.0, 0.0, 0.0, 0.0])
-        d.keyword("EOS_GRUNEISEN")
-        d.card(["EOSID", "C", "S1", "S2", "S3", "GAMAO", "A", "E0"],
-               [1, w["C"], w["S1"], w["S2"], w["S3"], w["GAMAO"], w["A"], w["E0"]])
-        d.card(["V0"], [w["V0"]])
+        write_water(d, w, mid=2, eosid=1)
 
     def _contacts(self, d, sph_pids):
         m = self.m
