@@ -7,9 +7,13 @@
 /// Each cycle (LS-DYNA's constraint tie): the master nodes take the slave's mass and force by
 /// N_i, a_i = (f_i + sum N_i f_s) / (m_i + sum N_i m_s), then the slave takes a_s = sum N_i a_i
 /// (after the other constraints). Total momentum is conserved exactly: sum m a = sum f.
-/// Translations only: the rotations of shell nodes are not coupled. A tie onto a segment whose
-/// nodes all belong to rigid parts is not done here: the tracked node is an extra node of that
-/// rigid body (rigid_ties(), src/rigid/rigid_body_stage.cpp), SHELL_EDGE with its rotations.
+/// *CONTACT_TIED_SHELL_EDGE_TO_SURFACE ties the rotations the same way where the tracked node and
+/// the segment's nodes all carry rotary inertia (shell or beam nodes): the masters take the
+/// slave's moment and inertia by N_i, the slave's angular acceleration is sum N_i alpha_i; onto
+/// the nodes of solids (no rotations) the tie stays translational. *CONTACT_TIED_NODES_TO_SURFACE
+/// ties translations only. A tie onto a segment whose nodes all belong to rigid parts is not done
+/// here: the tracked node is an extra node of that rigid body (rigid_ties(),
+/// src/rigid/rigid_body_stage.cpp), SHELL_EDGE with its rotations.
 #include <algorithm>
 #include <cmath>
 
@@ -282,6 +286,7 @@ class TiedStage final : public state::Stage {
         rigid_(n_rigid) {
     const auto& c = m.contacts[contact];
     id_ = c.id != 0 ? c.id : static_cast<Id>(contact + 1);
+    edge_ = c.kind == model::ContactKind::TiedShellEdgeToSurface;
     name_ = fmt::format("contact.tied.{}", id_);
     if (!set.error.empty())
       error_ = set.error.rfind("contact ", 0) == 0 ? set.error : fmt::format("contact {}: {}", id_, set.error);
@@ -310,6 +315,11 @@ class TiedStage final : public state::Stage {
       Vec3 v = Vec3::Zero();
       for (int k = 0; k < t.count; ++k) v += t.w[k] * n.v[t.masters[k]];
       n.v[t.slave] = v;
+      if (rotates(t)) {
+        Vec3 w = Vec3::Zero();
+        for (int k = 0; k < t.count; ++k) w += t.w[k] * n.w[t.masters[k]];
+        n.w[t.slave] = w;
+      }
     }
   }
   std::string health_check(const state::StepContext&) const override { return error_; }
@@ -348,6 +358,26 @@ class TiedStage final : public state::Stage {
       add_f_[i].setZero();
       add_m_[i] = 0;
     }
+    if (!edge_ || !n.has_rotations()) return;
+    // SHELL_EDGE: the same for the moments and rotary inertias
+    bool any = false;
+    for (const auto& t : ties_) {
+      if (!rotates(t)) continue;
+      any = true;
+      const Vec3 ms = n.moment[t.slave];
+      const Real is = n.inertia[t.slave];
+      for (int k = 0; k < t.count; ++k) {
+        add_f_[t.masters[k]] += t.w[k] * ms;
+        add_m_[t.masters[k]] += t.w[k] * is;
+      }
+    }
+    if (!any) return;
+    for (Index i : touched_) {
+      const Real it = n.inertia[i] + add_m_[i];
+      if (add_m_[i] > 0 && !(n.flags[i] & state::kNodeRigid)) n.wa[i] = (n.moment[i] + add_f_[i]) / it;
+      add_f_[i].setZero();
+      add_m_[i] = 0;
+    }
   }
 
   /// The slaves follow their tie points, after every other constraint on the masters.
@@ -357,12 +387,28 @@ class TiedStage final : public state::Stage {
       Vec3 a = Vec3::Zero();
       for (int k = 0; k < t.count; ++k) a += t.w[k] * n.a[t.masters[k]];
       n.a[t.slave] = a;
+      if (rotates(t)) {
+        Vec3 wa = Vec3::Zero();
+        for (int k = 0; k < t.count; ++k) wa += t.w[k] * n.wa[t.masters[k]];
+        n.wa[t.slave] = wa;
+      }
     }
   }
 
  private:
+  /// SHELL_EDGE ties the rotations of a tie whose nodes all carry rotary inertia (shell and beam
+  /// nodes; solids' nodes have none, and a tie onto them stays translational).
+  bool rotates(const Tie& t) const {
+    const auto& n = s_.nodes;
+    if (!edge_ || !n.has_rotations() || !(n.inertia[t.slave] > 0)) return false;
+    for (int k = 0; k < t.count; ++k)
+      if (!(n.inertia[t.masters[k]] > 0)) return false;
+    return true;
+  }
+
   const model::Model& m_;
   state::State& s_;
+  bool edge_ = false;  ///< *CONTACT_TIED_SHELL_EDGE_TO_SURFACE: rotations tied too
   Id id_ = 0;
   std::string name_, error_;
   std::vector<Tie> ties_;

@@ -177,7 +177,8 @@ if(PONTOON_SLOW_TESTS)
 endif()
 # Aircraft-study output: rwforc against the wall impulse and stonewall energy, accelerometers
 # against rigid-body kinematics (aircraft_test.py).
-foreach(case rwforc_solid rwforc_rigid accelerometer spotweld tied_solid tied_shell_edge bad_input nodal_rigid_spc)
+foreach(case rwforc_solid rwforc_rigid accelerometer spotweld tied_solid tied_shell_edge tied_shell_edge_bending bad_input
+    nodal_rigid_spc)
   add_test(NAME cli_aircraft_${case}
     COMMAND /usr/bin/python3 ${_cli}/aircraft_test.py $<TARGET_FILE:pontoon> ${case})
   set_tests_properties(cli_aircraft_${case} PROPERTIES LABELS cli TIMEOUT 240 ENVIRONMENT "${_env}")

@@ -329,29 +329,29 @@ def case_tied_solid():
     expect(err <= 1e-9 * 8.0 * tm[-1], f"shifted: total momentum = F t (error {err:.3g})")
 
 
-def tied_shell_deck(title, tied):
+def tied_shell_deck(title, tied, bend=False, keyword="*CONTACT_TIED_SHELL_EDGE_TO_SURFACE"):
     """Two elastic 2 x 1 shell strips in the x-y plane (0.1 m shells, 2 mm steel): A (x 0..0.2)
-    clamped at x = 0, B (x 0.2..0.4) pulled in-plane by 100 N at its nodes 15 and 18. `tied`:
-    B's edge nodes 13 and 16 (on A's nodes 3 and 6) tied by *CONTACT_TIED_SHELL_EDGE_TO_SURFACE;
-    else B's shells use nodes 3 and 6."""
+    clamped at x = 0, B (x 0.2..0.4) pulled in-plane by 100 N at its nodes 15 and 18 (`bend`:
+    pushed out of plane by 0.5 N each for 30 ms). `tied`: B's edge nodes 13 and 16 (on A's nodes
+    3 and 6) tied by `keyword`; else B's shells use nodes 3 and 6."""
     a = [(1, 0.0, 0.0, 0.0), (2, 0.1, 0.0, 0.0), (3, 0.2, 0.0, 0.0), (4, 0.0, 0.1, 0.0), (5, 0.1, 0.1, 0.0), (6, 0.2, 0.1, 0.0)]
     b = [(13, 0.2, 0.0, 0.0), (14, 0.3, 0.0, 0.0), (15, 0.4, 0.0, 0.0), (16, 0.2, 0.1, 0.0), (17, 0.3, 0.1, 0.0), (18, 0.4, 0.1, 0.0)]
     e13, e16 = (13, 16) if tied else (3, 6)
-    return (head(title, 2e-3) + kw("*PART", "a", (1, 1, 1)) + kw("*PART", "b", (2, 1, 1)) +
+    return (head(title, 0.03 if bend else 2e-3) + kw("*PART", "a", (1, 1, 1)) + kw("*PART", "b", (2, 1, 1)) +
             kw("*SECTION_SHELL", (1, 2), (0.002, 0.002, 0.002, 0.002)) + kw("*MAT_ELASTIC", (1, 7800.0, 2.0e11, 0.3)) +
             kw("*NODE", *(a + (b if tied else [n for n in b if n[0] not in (13, 16)]))) +
             kw("*ELEMENT_SHELL", (1, 1, 1, 2, 5, 4), (2, 1, 2, 3, 6, 5), (3, 2, e13, 14, 17, e16), (4, 2, 14, 15, 18, 17)) +
             kw("*SET_NODE_LIST", (1,), (1, 4)) + kw("*BOUNDARY_SPC_SET", (1, 0, 1, 1, 1, 1, 1, 1)) +
-            (kw("*SET_NODE_LIST", (3,), (13, 16)) + kw("*CONTACT_TIED_SHELL_EDGE_TO_SURFACE", (3, 1, 4, 3), (), ()) if tied else "") +
-            kw("*DEFINE_CURVE", (1,), (0.0, 100.0), (1.0, 100.0)) + kw("*SET_NODE_LIST", (2,), (15, 18)) +
-            kw("*LOAD_NODE_SET", (2, 1, 1, 1.0)) +
+            (kw("*SET_NODE_LIST", (3,), (13, 16)) + kw(keyword, (3, 1, 4, 3), (), ()) if tied else "") +
+            kw("*DEFINE_CURVE", (1,), (0.0, 0.5 if bend else 100.0), (1.0, 0.5 if bend else 100.0)) +
+            kw("*SET_NODE_LIST", (2,), (15, 18)) + kw("*LOAD_NODE_SET", (2, 3 if bend else 1, 1, 1.0)) +
             kw("*DATABASE_HISTORY_NODE", (2, 5, 14, 15, 17, 18)) + kw("*DATABASE_NODOUT", (1e-4,)) + kw("*END"))
 
 
 def case_tied_shell_edge():
     """*CONTACT_TIED_SHELL_EDGE_TO_SURFACE under an in-plane pull: the tied strips move as the
-    merged-node strip but for the rotations, which the tie does not couple (within 1e-4 of the
-    displacements); 1 and 2 threads write the same nodout."""
+    merged-node strip (translations and rotations tied at coincident nodes: the same numbers);
+    1 and 2 threads write the same nodout."""
     _, od_m = must_run(tied_shell_deck("merged strips", False))
     runs = {}
     for threads in (1, 2):
@@ -367,10 +367,34 @@ def case_tied_shell_edge():
     dm, dt_ = disp(od_m), disp(runs[1])
     scale = float(np.max(np.abs(dm)))
     diff = float(np.max(np.abs(dt_ - dm)))
-    # translations only are tied: the merged node also shares its (drilling) rotation, which the
-    # in-plane shear of the strips turns a little; measured 1.8e-5 of the displacement
-    expect(scale > 1e-7 and diff <= 1e-4 * scale, f"tied strips = merged strip: displacements differ by {diff:.3g} of {scale:.3g}")
+    # rotations are tied too (the drilling rotation that the strips' in-plane shear turns; with
+    # translations only the strips differed by 1.8e-5 of the displacement)
+    expect(scale > 1e-7 and diff <= 1e-9 * scale, f"tied strips = merged strip: displacements differ by {diff:.3g} of {scale:.3g}")
     expect(text(runs[1], "nodout") == text(runs[2], "nodout"), "nodout identical with 1 and 2 threads")
+
+
+def case_tied_shell_edge_bending():
+    """*CONTACT_TIED_SHELL_EDGE_TO_SURFACE ties the rotations too (LS-DYNA's shell-edge tie): the
+    tied strips bent out of plane deflect as the merged-node strip; *CONTACT_TIED_NODES_TO_SURFACE
+    on the same nodes is a hinge, and strip B swings about it."""
+    _, od_m = must_run(tied_shell_deck("merged strips, bending", False, bend=True))
+    out, od_e = must_run(tied_shell_deck("edge-tied strips, bending", True, bend=True))
+    _, od_h = must_run(tied_shell_deck("node-tied strips, bending", True, bend=True,
+                                       keyword="*CONTACT_TIED_NODES_TO_SURFACE"))
+    expect(re.search(r"tied contact 1: 2 nodes tied, 0 not tied", out), "both edge nodes tied")
+
+    def tip(od):
+        with h5(od) as f:
+            g = f["nodout"]
+            return np.asarray(g["z_displacement"][:])
+    zm, ze, zh = tip(od_m), tip(od_e), tip(od_h)
+    scale = float(np.max(np.abs(zm)))
+    # the merged strip: the tip (nodes 15, 18) bends by a few mm in 30 ms
+    expect(scale > 1e-3, f"merged strip bends: largest z displacement {scale:.3g} m")
+    diff = float(np.max(np.abs(ze - zm)))
+    expect(diff <= 1e-6 * scale, f"edge-tied strips = merged strip in bending: z differs by {diff:.3g} of {scale:.3g}")
+    hinge = float(np.max(np.abs(zh)))
+    expect(hinge > 1.5 * scale, f"node-tied strips hinge: largest z {hinge:.3g} m against {scale:.3g} m merged")
 
 
 def case_bad_input():
