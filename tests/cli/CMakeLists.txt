@@ -110,25 +110,28 @@ foreach(case coupon_single coupon_strip plate)
 endforeach()
 
 # Laminate strips of *MAT_054 plies (tools/shell_deck laminate-strip) against tools/clt, within 2 %:
-# Ex, Ey, Gxy and the cantilever's flexural compliance d11 (plies split in 8 layers of the same
-# angle: one point per layer; docs/shells.md). NAME|LAYUP|DRIVE|SPLIT.
+# Ex, Ey, Gxy and the flexural compliance d11 from a cantilever and from a free strip under end
+# moments (the moment drive also checks d12 and d16; plies split in 8 layers of the same angle:
+# one point per layer; docs/shells.md). NAME|LAYUP|DRIVE|SPLIT.
 foreach(spec qi_ex|0/45/-45/90s|tension|1 qi_ey|0/45/-45/90s|tension-y|1 qi_gxy|0/45/-45/90s|shear|1
         qi_d11|0/45/-45/90s|cantilever|8 pm30_ex|30/-30s|tension|1 pm30_ey|30/-30s|tension-y|1
-        pm30_gxy|30/-30s|shear|1 pm30_d11|30/-30s|cantilever|8 cp_gxy|0/90|shear|1 cp_d11|0/90|cantilever|8)
+        pm30_gxy|30/-30s|shear|1 pm30_d11|30/-30s|cantilever|8 cp_gxy|0/90|shear|1 cp_d11|0/90|cantilever|8
+        qi_d11_free|0/45/-45/90s|moment|8 pm30_d11_free|30/-30s|moment|8 cp_d11_free|0/90|moment|8)
   string(REPLACE "|" ";" _f "${spec}")
   list(GET _f 0 _name)
   list(GET _f 1 _layup)
   list(GET _f 2 _drive)
   list(GET _f 3 _split)
   add_test(NAME cli_laminate_${_name}
-    COMMAND ${Python3_EXECUTABLE} ${_cli}/shell_laminate_test.py $<TARGET_FILE:pontoon> ${PROJECT_SOURCE_DIR}
+    COMMAND /usr/bin/python3 ${_cli}/shell_laminate_test.py $<TARGET_FILE:pontoon> ${PROJECT_SOURCE_DIR}
             ${_layup} ${_drive} 0.02 ${_split})
   set_tests_properties(cli_laminate_${_name} PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "${_env}")
 endforeach()
 # Known gap: the [+-30]s cantilever's d11 is -3.05 % of CLT's free-strip d11, the same for every
 # drilling factor from 0.1 to 0.003 (0, a mechanism: -1.47 %); the clamped root holds the twist
 # (L / b = 10: -1.41 %; 20 x 4 mesh -13.9 %, 40 x 4 on L / b = 10 -7.5 %: an end effect the
-# finer mesh resolves; docs/shells.md, "Drilling rotation").
+# finer mesh resolves; docs/shells.md, "Drilling rotation"). The same strip free under end
+# moments (pm30_d11_free) gives CLT's d11 within 0.2 %: the gap is the reference, not the element.
 set_tests_properties(cli_laminate_pm30_d11 PROPERTIES LABELS "cli;known_gap" DISABLED TRUE)
 
 # SPH water against a deformable *PART_COMPOSITE shell panel: no particle through the panel,

@@ -2,8 +2,10 @@
 """Laminate strips of *MAT_054 plies (tools/shell_deck laminate-strip) against tools/clt.
 
 Usage: shell_laminate_test.py PONTOON REPO LAYUP DRIVE [TOL] [SPLIT]
-  DRIVE tension (Ex), tension-y (Ey: the layup turned by 90 degrees), shear (Gxy) or
-  cantilever (d11, the flexural compliance of a free-edge strip). TOL defaults to 0.02.
+  DRIVE tension (Ex), tension-y (Ey: the layup turned by 90 degrees), shear (Gxy),
+  cantilever (d11, the flexural compliance of a free-edge strip, from the tip deflection of a
+  clamped strip) or moment (d11 of a free strip under end moments, where CLT's assumption
+  My = Mxy = 0 holds everywhere; d12 and d16 checked too). TOL defaults to 0.02.
   SPLIT: each ply written as SPLIT plies of the same angle (the same laminate). *PART_COMPOSITE
   integrates one point per ply at its mid-plane, which leaves out each ply's own t^3/12 bending
   term (LS-DYNA's rule); SPLIT layers per ply reduce that to t^3/(12 SPLIT^2) (docs/shells.md).
@@ -28,6 +30,18 @@ def window_mean(series, comp, window):
     vals = [u[comp] for t, u in series if window[0] <= t <= window[1]]
     assert vals, "no samples in the window"
     return sum(vals) / len(vals)
+
+
+def read_xy(deck):
+    """Node id -> (x, y) from the *NODE block of a fixed-format deck."""
+    out, on = {}, False
+    for line in open(deck, encoding="utf-8"):
+        if line.startswith("*"):
+            on = line.strip().upper() == "*NODE"
+            continue
+        if on and not line.startswith("$") and line.strip():
+            out[int(line[:8])] = (float(line[8:24]), float(line[24:40]))
+    return out
 
 
 def main():
@@ -56,12 +70,17 @@ def main():
             return json.loads(subprocess.run([sys.executable, os.path.join(repo, "tools", "clt"), "--deck", deck, "--part",
                                               "1", "--json"], check=True, capture_output=True, text=True).stdout)
         clt = write()
+        if drive == "moment":
+            # small curvature (end rotation 0.1 % from the CLT compliance)
+            p = json.load(open(deck + ".json", encoding="utf-8"))["parameters"]
+            clt = write("--value", "%.6g" % (1e-3 * p["width"] / (p["length"] * clt["ABD_inverse"][3][3])))
         if drive == "cantilever":
             # small deflection (tip 0.1 % of the length: linear theory) from the CLT compliance
             p = json.load(open(deck + ".json", encoding="utf-8"))["parameters"]
             load = 1e-3 * p["length"] * 3 * p["width"] / (p["length"] ** 3 * clt["ABD_inverse"][3][3])
             clt = write("--value", "%.6g" % load)
         side = json.load(open(deck + ".json", encoding="utf-8"))
+        side_xy = read_xy(deck)
         r = subprocess.run([exe, "run", deck, "-o", tmp, "--quiet", "--d3plot-format", "vtk", "--threads", "1"],
                            capture_output=True, text=True)
         print(r.stdout[-1500:], r.stderr[-1500:])
@@ -85,6 +104,23 @@ def main():
         measured = (c["F"] / (c["L"] * c["h"])) / gamma
         expected = clt["engineering"]["Gxy"]
         name = "Gxy"
+    elif q == "d11" and drive == "moment":
+        # least-squares quadratic surface through the hold-window means of w at every node
+        import numpy as np
+        xs = np.array([[*side_xy[n], window_mean(nd[n], 2, w)] for n in c["nodes"]])
+        x, y, z = xs[:, 0], xs[:, 1], xs[:, 2]
+        coef = np.linalg.lstsq(np.stack([np.ones_like(x), x, y, x * x, y * y, x * y], 1), z, rcond=None)[0]
+        fit = np.stack([np.ones_like(x), x, y, x * x, y * y, x * y], 1) @ coef
+        print(f"fit residual {np.max(np.abs(fit - z)):.3g} of {np.max(np.abs(z)):.3g}")
+        M, b = c["M"], c["b"]
+        measured = -2 * coef[3] * b / M
+        expected = clt["ABD_inverse"][3][3]
+        name = "d11"
+        d = clt["ABD_inverse"]
+        for label, got, ref_ in (("d12", -2 * coef[4] * b / M, d[3][4]), ("d16", -2 * coef[5] * b / M, d[3][5])):
+            scale = abs(expected)
+            print(f"{label}: measured {got:.6g}, CLT {ref_:.6g} (difference {(got - ref_) / scale * 100:+.3f} % of d11)")
+            expect(abs(got - ref_) < tol * scale, f"{label} within {tol * 100:g} % of d11 of CLT")
     elif q == "d11":
         wt = sum(window_mean(nd[n], 2, w) for n in c["nodes"]) / len(c["nodes"])
         measured = 3 * c["b"] * wt / (c["P"] * c["L"] ** 3)

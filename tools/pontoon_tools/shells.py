@@ -1298,6 +1298,35 @@ def laminate_strip(layup, ply_t, ply, drive, length, width, nx, ny, value, elfor
                     "L": length}, clt_quantity="d11",
             note="D11 applies instead when the transverse curvature is restrained (wide "
             "plate): w_tip = P L^3 / (3 b D11)"))
+    elif drive == "moment":
+        # pure bending of a free strip: equal and opposite end moments about y, three point
+        # supports against rigid motion only (statically determinate): Mx = M / b uniform,
+        # My = Mxy = 0, the state CLT's compliances d11, d12, d16 describe
+        # +M about y at x = L turns the end so that w_x = -theta_y falls: kx = -w_xx > 0
+        for nid, wk in zip(right, split_edge(right, m.coords)):
+            m.add_load(nid, 6, value * wk)
+        for nid, wk in zip(left, split_edge(left, m.coords)):
+            m.add_load(nid, 6, -value * wk)
+        m.spc("corner (0,0): ux = uy = uz = 0", [ids[0][0]], (1, 1, 1, 0, 0, 0))
+        m.spc("corner (L,0): uy = uz = 0", [ids[nx][0]], (0, 1, 1, 0, 0, 0))
+        m.spc("corner (0,b): uz = 0", [ids[0][ny]], (0, 0, 1, 0, 0, 0))
+        ei = min(ply["EA"], ply["EB"]) * width * h ** 3 / 12.0
+        period = cantilever_period(1.0, ei, rho_t / h, width * h, length)
+        m.static_ramp(period, ramp_periods, hold_periods)
+        every = [ids[i][j] for i in range(nx + 1) for j in range(ny + 1)]
+        m.history = every
+        m.references.append(reference(
+            "d11", None, "every node", "classical laminate theory (tools/clt): bending "
+            "compliance d11 = (D^-1)_11 of a free strip under a uniform moment Mx = M / b "
+            "(My = Mxy = 0); the curvatures kx = d11 Mx, ky = d12 Mx, kxy = d16 Mx",
+            "CLT", {"nodes": every, "component": "z-displacement", "statistic": "hold-window "
+                    "means; w(x, y) fitted by c0 + c1 x + c2 y + c3 x^2 + c4 y^2 + c5 x y",
+                    "window": m.window(), "measured": "d11 = -2 c3 b / M, d12 = -2 c4 b / M, "
+                    "d16 = -2 c5 b / M (kxy = -2 w_xy, engineering twist)", "M": value,
+                    "b": width, "L": length}, clt_quantity="d11"))
+        m.notes.append("pure moment: M = %g N m about +y at x = L (and -M at x = 0), split over "
+                       "the edge nodes as *LOAD_NODE_POINT DOF 6; corners (0,0), (L,0), (0,b) "
+                       "held against rigid motion" % value)
     else:
         raise DeckError("unknown drive %r" % drive)
     m.notes.append("one integration point per ply (*PART_COMPOSITE); ply angles B from the "
