@@ -188,24 +188,68 @@ namespace km = kernels::material;
   h[km::kCompGammaAB] = gone ? h[km::kCompGammaAB] : gab;
 }
 
-template <int NP, bool STIFF, bool ANGLE, bool COMP>
-[[gnu::always_inline]] inline void lane_body(const ShellBatchParams& p, ShellLanes& L, int l) {
-  const Real dt = p.dt, hdt = 0.5 * p.dt;
-  Real X[4][3], V[4][3], W[4][3], Xm[4][3];
+/// Per-lane values passed from one phase of the kernel to the next.
+struct alignas(64) Scratch {
+  Real dm[3][kShellLanes], k[3][kShellLanes], gs[2][kShellLanes];
+  Real area_m[kShellLanes];  ///< mid-step area
+  Real ok_m[kShellLanes];    ///< mid-step geometry valid (and flat where WARP)
+  Real intact[kShellLanes];  ///< composite: no event in this cycle and some point intact
+};
+
+/// Copies lane n - 1's inputs into lanes [n, kShellLanes): every phase then runs all lanes on
+/// valid data (a fixed trip count), and the caller reads lanes [0, n) only.
+void pad_lanes(int n, int np, bool angle, bool composite, ShellLanes& L) {
+  const int s = n - 1;
+  for (int l = n; l < kShellLanes; ++l) {
+    for (int i = 0; i < 3; ++i)
+      for (int a = 0; a < 4; ++a) {
+        L.x[i][a][l] = L.x[i][a][s];
+        L.v[i][a][l] = L.v[i][a][s];
+        L.w[i][a][l] = L.w[i][a][s];
+      }
+    L.t0[l] = L.t0[s];
+    L.mass[l] = L.mass[s];
+    L.area0[l] = L.area0[s];
+    L.t[l] = L.t[s];
+    for (int q = 0; q < np; ++q)
+      for (int c = 0; c < 5; ++c) L.sig[q][c][l] = L.sig[q][c][s];
+    for (int c = 0; c < 6; ++c) L.strain[c][l] = L.strain[c][s];
+    for (int c = 0; c < 5; ++c) L.qhg[c][l] = L.qhg[c][s];
+    for (int c = 0; c < 4; ++c) L.qdrill[c][l] = L.qdrill[c][s];
+    L.ie[l] = L.ie[s];
+    L.he[l] = L.he[s];
+    if (angle)
+      for (int q = 0; q < np; ++q) {
+        L.pc[q][l] = L.pc[q][s];
+        L.ps[q][l] = L.ps[q][s];
+      }
+    if (composite) {
+      for (int q = 0; q < np; ++q) {
+        for (int i = 0; i < km::kShellCompositeHistory; ++i) L.hist[q][i][l] = L.hist[q][i][s];
+        L.failed[q][l] = L.failed[q][s];
+      }
+      L.crash[l] = L.crash[s];
+    }
+  }
+}
+
+/// Phase 1: the mid-step frame and the velocity strains (WARP: the warping test of ELFORM 10 and
+/// BWC = 1; EDGE: ELFORM 10's edge-sampled transverse shear).
+template <bool WARP, bool EDGE>
+[[gnu::always_inline]] inline void rates_lane(const ShellBatchParams& p, const ShellLanes& L, Scratch& S, int l) {
+  const Real hdt = 0.5 * p.dt;
+  Real Xm[4][3], V[4][3], W[4][3];
 #pragma GCC unroll 4
   for (int a = 0; a < 4; ++a)
 #pragma GCC unroll 3
     for (int i = 0; i < 3; ++i) {
-      X[a][i] = L.x[i][a][l];
       V[a][i] = L.v[i][a][l];
       W[a][i] = L.w[i][a][l];
-      Xm[a][i] = X[a][i] - hdt * V[a][i];
+      Xm[a][i] = L.x[i][a][l] - hdt * V[a][i];
     }
-  Real t = L.t[l];
-  // mid-step frame, rates
   Geo gm;
   geometry(Xm, gm);
-  const Real flat_m = p.warping ? warp_flat(Xm, gm) : 1.0;
+  const Real flat_m = WARP ? warp_flat(Xm, gm) : 1.0;
   Real vl[4][3], wl[4][3];
 #pragma GCC unroll 4
   for (int a = 0; a < 4; ++a) {
@@ -230,7 +274,7 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
   }
   gs[0] -= wxm;
   gs[1] += wym;
-  if (p.edge_shear) {  // shell_edge_shear_rates() where active
+  if constexpr (EDGE) {  // shell_edge_shear_rates() where active
     Edge es;
     edge_shear(gm, es);
     constexpr Real sx[4] = {1, 1, -1, -1}, se[4] = {1, -1, -1, 1};
@@ -247,7 +291,26 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
     gs[1] = es.on == 1.0 ? g1 : gs[1];
     gs[0] = es.on == 1.0 ? g0 : gs[0];
   }
-  // layer points (in the material frame where ANGLE)
+#pragma GCC unroll 3
+  for (int c = 0; c < 3; ++c) {
+    S.dm[c][l] = dm[c];
+    S.k[c][l] = k[c];
+  }
+  S.gs[0][l] = gs[0];
+  S.gs[1][l] = gs[1];
+  S.area_m[l] = gm.area;
+  S.ok_m[l] = gm.ok * flat_m;
+}
+
+/// Phase 2: the layer points (in the material frame where ANGLE), the strains, the internal
+/// energy of the points and the resultants.
+template <int NP, bool ANGLE, bool COMP>
+[[gnu::always_inline]] inline void points_lane(const ShellBatchParams& p, ShellLanes& L, Scratch& S, int l) {
+  const Real dt = p.dt;
+  const Real t = L.t[l];
+  const Real dm[3] = {S.dm[0][l], S.dm[1][l], S.dm[2][l]};
+  const Real k[3] = {S.k[0][l], S.k[1][l], S.k[2][l]};
+  const Real gs[2] = {S.gs[0][l], S.gs[1][l]};
   Real de = 0, event = 0, nfailed = 0;
 #pragma GCC unroll 10
   for (int q = 0; q < NP; ++q) {
@@ -279,33 +342,16 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
 #pragma GCC unroll 5
     for (int c = 0; c < 5; ++c) L.sig[q][c][l] = s[c];
   }
-  Real ie = L.ie[l] + de * t * gm.area;
+  // the drilling work is added in phase 3 (ie + de t A_m, then + work: the scalar path's order)
+  L.ie[l] = L.ie[l] + de * t * S.area_m[l];
 #pragma GCC unroll 3
   for (int c = 0; c < 3; ++c) {
     L.strain[c][l] += dt * dm[c];
     L.strain[3 + c][l] += dt * k[c];
   }
   // (no thickness change: ISTUPD batches take the scalar path)
-  L.t[l] = t;
-  // current frame: validity, convex corners
-  Geo gc;
-  geometry(X, gc);
-  Real convex = 1;
-#pragma GCC unroll 4
-  for (int a = 0; a < 4; ++a) {
-    const Real* P = X[a];
-    const Real* N = X[(a + 1) % 4];
-    const Real* Pv = X[(a + 3) % 4];
-    const Real u[3] = {N[0] - P[0], N[1] - P[1], N[2] - P[2]};
-    const Real w2[3] = {Pv[0] - P[0], Pv[1] - P[1], Pv[2] - P[2]};
-    Real cr[3];
-    cross3(u, w2, cr);
-    convex = dot3(cr, gc.r[2]) > 0 ? convex : 0.0;
-  }
-  const Real flat_c = p.warping ? warp_flat(X, gc) : 1.0;
   // composite: a failure in this cycle, or every point failed (the element is deleted): scalar path
-  const Real intact = COMP ? (event == 0 && nfailed < NP ? 1.0 : 0.0) : 1.0;
-  L.ok[l] = gm.ok * gc.ok * convex * flat_m * flat_c * intact;
+  S.intact[l] = COMP ? (event == 0 && nfailed < NP ? 1.0 : 0.0) : 1.0;
   // resultants
   Real rn[3] = {0, 0, 0}, rm[3] = {0, 0, 0}, rq[2] = {0, 0};
 #pragma GCC unroll 10
@@ -321,6 +367,50 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
     rq[0] += wq * se[3];
     rq[1] += wq * se[4];
   }
+  L.res[0][l] = rn[0];
+  L.res[1][l] = rn[1];
+  L.res[2][l] = rn[2];
+  L.res[3][l] = rm[0];
+  L.res[4][l] = rm[1];
+  L.res[5][l] = rm[2];
+  L.res[6][l] = rq[0];
+  L.res[7][l] = rq[1];
+}
+
+/// Phase 3: the current frame, validity, element forces, hourglass, drilling, the stable step.
+template <bool STIFF, bool WARP, bool EDGE>
+[[gnu::always_inline]] inline void forces_lane(const ShellBatchParams& p, ShellLanes& L, const Scratch& S, int l) {
+  const Real dt = p.dt;
+  Real X[4][3], V[4][3], W[4][3];
+#pragma GCC unroll 4
+  for (int a = 0; a < 4; ++a)
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+      X[a][i] = L.x[i][a][l];
+      V[a][i] = L.v[i][a][l];
+      W[a][i] = L.w[i][a][l];
+    }
+  const Real t = L.t[l];
+  // current frame: validity, convex corners
+  Geo gc;
+  geometry(X, gc);
+  Real convex = 1;
+#pragma GCC unroll 4
+  for (int a = 0; a < 4; ++a) {
+    const Real* P = X[a];
+    const Real* N = X[(a + 1) % 4];
+    const Real* Pv = X[(a + 3) % 4];
+    const Real u[3] = {N[0] - P[0], N[1] - P[1], N[2] - P[2]};
+    const Real w2[3] = {Pv[0] - P[0], Pv[1] - P[1], Pv[2] - P[2]};
+    Real cr[3];
+    cross3(u, w2, cr);
+    convex = dot3(cr, gc.r[2]) > 0 ? convex : 0.0;
+  }
+  const Real flat_c = WARP ? warp_flat(X, gc) : 1.0;
+  L.ok[l] = S.ok_m[l] * gc.ok * convex * flat_c * S.intact[l];  // factors 0 or 1
+  const Real rn[3] = {L.res[0][l], L.res[1][l], L.res[2][l]};
+  const Real rm[3] = {L.res[3][l], L.res[4][l], L.res[5][l]};
+  const Real rq[2] = {L.res[6][l], L.res[7][l]};
   const Real A = gc.area;
   Real fl[4][3], ml[4][3];
 #pragma GCC unroll 4
@@ -333,7 +423,7 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
     ml[a][1] = A * (b1 * rm[0] + b2 * rm[2] + 0.25 * rq[1]);
     ml[a][2] = 0;
   }
-  if (p.edge_shear) {  // shell_edge_shear_moments() where active
+  if constexpr (EDGE) {  // shell_edge_shear_moments() where active
     Edge es;
     edge_shear(gc, es);
     constexpr Real sx[4] = {1, 1, -1, -1}, se[4] = {1, -1, -1, 1};
@@ -347,6 +437,7 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
       ml[a][1] = es.on == 1.0 ? m1 : ml[a][1];
     }
   }
+  Real vl[4][3], wl[4][3];
 #pragma GCC unroll 4
   for (int a = 0; a < 4; ++a) {
     rot(gc.r, V[a], vl[a]);
@@ -386,12 +477,13 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
 #pragma GCC unroll 5
     for (int i = 0; i < 5; ++i) {
       const Real old = L.qhg[i][l];
-      const Real qs = old + p.qm * kk[i] * q[i] * dt;
-      const Real ws = 0.5 * (old + qs) * q[i] * dt;
-      const Real qv = p.qm * std::sqrt(kk[i] * ms[i]) * q[i];
-      const Real wv = qv * q[i] * dt;
-      qh[i] = STIFF ? qs : qv;
-      work += STIFF ? ws : wv;
+      if constexpr (STIFF) {
+        qh[i] = old + p.qm * kk[i] * q[i] * dt;
+        work += 0.5 * (old + qh[i]) * q[i] * dt;
+      } else {
+        qh[i] = p.qm * std::sqrt(kk[i] * ms[i]) * q[i];
+        work += qh[i] * q[i] * dt;
+      }
     }
 #pragma GCC unroll 5
     for (int i = 0; i < 5; ++i) L.qhg[i][l] = qh[i];
@@ -427,17 +519,8 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
       fl[a][0] += 0.5 * gc.b2[a] * sum;
       fl[a][1] -= 0.5 * gc.b1[a] * sum;
     }
-    ie += work;
+    L.ie[l] += work;
   }
-  L.ie[l] = ie;
-  L.res[0][l] = rn[0];
-  L.res[1][l] = rn[1];
-  L.res[2][l] = rn[2];
-  L.res[3][l] = rm[0];
-  L.res[4][l] = rm[1];
-  L.res[5][l] = rm[2];
-  L.res[6][l] = rq[0];
-  L.res[7][l] = rq[1];
   // global forces -(r^T f), r^T f in rot()'s order
   const Real rt[3][3] = {{gc.r[0][0], gc.r[1][0], gc.r[2][0]},
                          {gc.r[0][1], gc.r[1][1], gc.r[2][1]},
@@ -473,36 +556,74 @@ template <int NP, bool STIFF, bool ANGLE, bool COMP>
   L.dte[l] = A > L.area0[l] ? dte * std::sqrt(L.area0[l] / A) : dte;
 }
 
+// Each phase is one loop over all lanes (fixed trip count, no exits, selects in place of
+// branches), vectorised across the lanes; the phases pass their per-lane values in Scratch.
+
+template <bool WARP, bool EDGE>
+[[gnu::always_inline]] inline void rates_all(const ShellBatchParams& p, const ShellLanes& L, Scratch& S) {
+#pragma omp simd
+  for (int l = 0; l < kShellLanes; ++l) rates_lane<WARP, EDGE>(p, L, S, l);
+}
+
 template <int NP, bool ANGLE, bool COMP>
-[[gnu::always_inline]] inline void run_lanes(const ShellBatchParams& p, int n, ShellLanes& L) {
-  if (p.hg_stiffness)
-    for (int l = 0; l < n; ++l) lane_body<NP, true, ANGLE, COMP>(p, L, l);
-  else
-    for (int l = 0; l < n; ++l) lane_body<NP, false, ANGLE, COMP>(p, L, l);
+[[gnu::always_inline]] inline void points_all(const ShellBatchParams& p, ShellLanes& L, Scratch& S) {
+  // (GCC vectorises the elastic loops, not the *MAT_054/055 ones: their failure tests, bool
+  // logic on the lanes' compares, are not if-converted into vector selects by GCC 12)
+#pragma omp simd
+  for (int l = 0; l < kShellLanes; ++l) points_lane<NP, ANGLE, COMP>(p, L, S, l);
 }
 
 template <int NP>
-[[gnu::always_inline]] inline void run_lanes(const ShellBatchParams& p, int n, ShellLanes& L) {
+[[gnu::always_inline]] inline void points_np(const ShellBatchParams& p, ShellLanes& L, Scratch& S) {
   if (p.composite) {
-    if (p.angle) run_lanes<NP, true, true>(p, n, L);
-    else run_lanes<NP, false, true>(p, n, L);
+    if (p.angle) points_all<NP, true, true>(p, L, S);
+    else points_all<NP, false, true>(p, L, S);
   } else {
-    if (p.angle) run_lanes<NP, true, false>(p, n, L);
-    else run_lanes<NP, false, false>(p, n, L);
+    if (p.angle) points_all<NP, true, false>(p, L, S);
+    else points_all<NP, false, false>(p, L, S);
+  }
+}
+
+template <bool STIFF, bool WARP, bool EDGE>
+[[gnu::always_inline]] inline void forces_all(const ShellBatchParams& p, ShellLanes& L, const Scratch& S) {
+#pragma omp simd
+  for (int l = 0; l < kShellLanes; ++l) forces_lane<STIFF, WARP, EDGE>(p, L, S, l);
+}
+
+template <bool STIFF>
+[[gnu::always_inline]] inline void forces_bwc(const ShellBatchParams& p, ShellLanes& L, const Scratch& S) {
+  if (p.warping) {
+    if (p.edge_shear) forces_all<STIFF, true, true>(p, L, S);
+    else forces_all<STIFF, true, false>(p, L, S);
+  } else {
+    if (p.edge_shear) forces_all<STIFF, false, true>(p, L, S);
+    else forces_all<STIFF, false, false>(p, L, S);
   }
 }
 
 }  // namespace
 
 PONTOON_SHELL_CLONES void shell_elastic_batch(const ShellBatchParams& p, int n, ShellLanes& L) {
+  if (n < 1 || p.np < 1 || p.np > kShellBatchMaxNip) return;
+  if (n < kShellLanes) pad_lanes(n, p.np, p.angle, p.composite, L);
+  Scratch S;
+  if (p.warping) {
+    if (p.edge_shear) rates_all<true, true>(p, L, S);
+    else rates_all<true, false>(p, L, S);
+  } else {
+    if (p.edge_shear) rates_all<false, true>(p, L, S);
+    else rates_all<false, false>(p, L, S);
+  }
   switch (p.np) {
-    case 1: run_lanes<1>(p, n, L); break;
-    case 2: run_lanes<2>(p, n, L); break;
-    case 3: run_lanes<3>(p, n, L); break;
-    case 4: run_lanes<4>(p, n, L); break;
-    case 5: run_lanes<5>(p, n, L); break;
+    case 1: points_np<1>(p, L, S); break;
+    case 2: points_np<2>(p, L, S); break;
+    case 3: points_np<3>(p, L, S); break;
+    case 4: points_np<4>(p, L, S); break;
+    case 5: points_np<5>(p, L, S); break;
     default: break;
   }
+  if (p.hg_stiffness) forces_bwc<true>(p, L, S);
+  else forces_bwc<false>(p, L, S);
 }
 
 }  // namespace pontoon::fem

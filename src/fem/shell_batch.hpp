@@ -79,7 +79,44 @@ struct alignas(64) ShellLanes {
   Real finite[kShellLanes];  ///< 1 where every force and moment is finite
 };
 
-/// Advances lanes [0, n) by one cycle.
+/// The element state of a batch in ShellLanes, as contiguous spans of whole lane rows
+/// (kShellLanes Reals each): calls f(first Real, rows, input) for t, t0, mass, area0, ie, he
+/// (one row each, in this order: rows kLaneRowIe and kLaneRowHe), strain, qhg, qdrill, res
+/// (output only), sig, pc and ps (angle), hist and failed (composite), for p's np points. The
+/// shell stage keeps the state of batched groups in this layout between cycles (one block of
+/// lane_state_rows(p) rows per batch) and copies it with memcpy.
+template <class L, class F>
+void for_each_lane_span(const ShellBatchParams& p, L& lanes, F&& f) {
+  f(lanes.t, 1, true);
+  f(lanes.t0, 1, true);
+  f(lanes.mass, 1, true);
+  f(lanes.area0, 1, true);
+  f(lanes.ie, 1, true);
+  f(lanes.he, 1, true);
+  f(&lanes.strain[0][0], 6, true);
+  f(&lanes.qhg[0][0], 5, true);
+  f(&lanes.qdrill[0][0], 4, true);
+  f(&lanes.res[0][0], 8, false);
+  f(&lanes.sig[0][0][0], 5 * p.np, true);
+  if (p.angle) {
+    f(&lanes.pc[0][0], p.np, true);
+    f(&lanes.ps[0][0], p.np, true);
+  }
+  if (p.composite) {
+    f(&lanes.hist[0][0][0], kernels::material::kShellCompositeHistory * p.np, true);
+    f(&lanes.failed[0][0], p.np, true);
+  }
+}
+constexpr int kLaneRowIe = 4, kLaneRowHe = 5;  ///< rows of ie and he in for_each_lane_span's order
+
+/// Lane rows of a batch's state (for_each_lane_span).
+inline int lane_state_rows(const ShellBatchParams& p) {
+  return 6 + 6 + 5 + 4 + 8 + 5 * p.np + (p.angle ? 2 * p.np : 0) +
+         (p.composite ? (kernels::material::kShellCompositeHistory + 1) * p.np : 0);
+}
+
+/// Advances lanes [0, n) by one cycle. Lanes [n, kShellLanes) are overwritten (copies of lane
+/// n - 1: every lane loop runs all kShellLanes lanes).
 void shell_elastic_batch(const ShellBatchParams& p, int n, ShellLanes& L);
 
 /// Selects the batch kernel for the shell groups it takes (default on, off where the

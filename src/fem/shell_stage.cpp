@@ -15,6 +15,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <string_view>
 
@@ -114,6 +115,7 @@ class ShellStage final : public state::Stage {
         blocks_.push_back({gi, e0, std::min(groups_[gi].first + groups_[gi].count, e0 + kBlock)});
     stats_.assign(blocks_.size(), {});
     set_up_batches();
+    set_up_lane_state();
     warp_acted_.assign(es_.size(), 0);
     build_gather();
     lump_mass();
@@ -126,9 +128,11 @@ class ShellStage final : public state::Stage {
 
   std::string_view name() const override { return "shell_elements"; }
   void restart(state::RestartArchive& a) override {
+    sync_all();  // es_ holds the whole state (saved, or overwritten by the loaded one)
     a.all(es_.t, es_.mass, es_.sigma, es_.epsp, es_.history, es_.point_failed, es_.eroded, es_.dt0, es_.pc, es_.ps,
           es_.strain, es_.resultant, es_.q_hg, es_.q_drill, es_.internal_energy, es_.hourglass_energy);
     a.all(stats_, have_stats_, node_dead_, any_dead_, eroded_internal_, eroded_count_, first_erosion_);
+    std::fill(in_lanes_.begin(), in_lanes_.end(), 0);  // the next cycle reads es_
   }
   state::Phase phase() const override { return state::Phase::InternalForce; }
   int order() const override { return 1; }
@@ -215,6 +219,7 @@ class ShellStage final : public state::Stage {
 
   /// elout: the *DATABASE_HISTORY_SHELL elements of this stage (docs/output.md).
   void contribute_shell_elout(state::HistorySample& h) const {
+    for (Index e : history_elems_) sync_element(e);
     for (Index e : history_elems_) {
       const std::size_t ue = static_cast<std::size_t>(e);
       state::ShellElementSummary r;
@@ -255,6 +260,7 @@ class ShellStage final : public state::Stage {
 
   void contribute_frame(state::Frame& f) const override {
     if (es_.size() == 0) return;
+    sync_all();
     const auto& n = s_.nodes;
     state::FrameBlock blk;
     blk.name = "shells";
@@ -803,10 +809,11 @@ class ShellStage final : public state::Stage {
     pc.method = km::shell_plasticity_method(m_.shell_control.miter);
     BlockStats st;
     const bool batched = dtp > 0 && batch_[br.group].np > 0 && shell_batch_path();
+    if (!batched) sync_block(b);  // the scalar path reads and writes es_
     for (Index e = br.e0; e < br.e1; ++e) {
       if (batched && (e - br.e0) % kShellLanes == 0) {
         const Index e1 = std::min<Index>(e + kShellLanes, br.e1);
-        if (run_batch(br.group, dtp, e, e1, tss, st)) {
+        if (run_batch(br.group, block_batch_[b] + (e - br.e0) / kShellLanes, dtp, e, e1, tss, st)) {
           e = e1 - 1;
           continue;
         }
@@ -916,6 +923,14 @@ class ShellStage final : public state::Stage {
     }
     for (Index e = br.e0; e < br.e1; ++e) {
       if (es_.eroded[e]) continue;
+      const std::size_t bi = block_batch_[b] + static_cast<std::size_t>((e - br.e0) / kShellLanes);
+      if (!in_lanes_.empty() && in_lanes_[bi]) {  // the batch's state is in the lane block
+        const Real* m = lane_state_.data() + lane_off_[bi];
+        const int l = static_cast<int>((e - br.e0) % kShellLanes);
+        st.internal += m[kLaneRowIe * kShellLanes + l];
+        st.hourglass += m[kLaneRowHe * kShellLanes + l];
+        continue;
+      }
       st.internal += es_.internal_energy[e];
       st.hourglass += es_.hourglass_energy[e];
     }
@@ -974,33 +989,31 @@ class ShellStage final : public state::Stage {
     }
   }
 
-  /// Elements [e0, e1) of group gi through the batch kernel. False, with nothing changed, where
-  /// the batch has a triangle or a deleted element or a lane is degenerate, inverted or folded:
-  /// the scalar path then takes these elements (and reports them).
-  bool run_batch(std::size_t gi, Real dtp, Index e0, Index e1, Real tss, BlockStats& st) {
+  /// Lane blocks of the batches of batched groups (block_batch_, lane_off_; in_lanes_ all 0).
+  void set_up_lane_state() {
+    block_batch_.assign(blocks_.size(), 0);
+    std::size_t nbatch = 0, reals = 0;
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      const BlockRef& br = blocks_[b];
+      block_batch_[b] = nbatch;
+      const ShellBatchParams& p = batch_[br.group];
+      for (Index e0 = br.e0; e0 < br.e1; e0 += kShellLanes, ++nbatch) {
+        batch_e0_.push_back(e0);
+        batch_n_.push_back(static_cast<int>(std::min<Index>(kShellLanes, br.e1 - e0)));
+        batch_group_.push_back(br.group);
+        lane_off_.push_back(reals);
+        if (p.np > 0) reals += static_cast<std::size_t>(lane_state_rows(p)) * kShellLanes;
+      }
+    }
+    lane_state_.assign(reals, 0.0);
+    in_lanes_.assign(nbatch, 0);
+  }
+
+  /// The element state of lanes [0, n) from es_ (elements e0 ...).
+  void state_to_lanes(std::size_t gi, const ShellBatchParams& p, Index e0, int n, ShellLanes& L) const {
     const ShellGroup& g = groups_[gi];
-    ShellBatchParams p = batch_[gi];
-    p.dt = dtp;
-    const int n = static_cast<int>(e1 - e0);
-    for (Index e = e0; e < e1; ++e)
-      if (es_.triangle[e] || es_.eroded[e] || warp_acted_[e]) return false;
-    alignas(64) ShellLanes L;
-    const auto& nx = s_.nodes.x;
-    const auto& nv = s_.nodes.v;
-    const auto& nw = s_.nodes.w;
     for (int l = 0; l < n; ++l) {
       const Index e = e0 + l;
-      const auto& c = es_.nodes[e];
-      for (int a = 0; a < 4; ++a) {
-        const Vec3& x = nx[c[a]];
-        const Vec3& v = nv[c[a]];
-        const Vec3& w = nw[c[a]];
-        for (int i = 0; i < 3; ++i) {
-          L.x[i][a][l] = x[i];
-          L.v[i][a][l] = v[i];
-          L.w[i][a][l] = w[i];
-        }
-      }
       L.t[l] = es_.t[e];
       L.t0[l] = es_.t0[e];
       L.mass[l] = es_.mass[e];
@@ -1025,17 +1038,13 @@ class ShellStage final : public state::Stage {
           for (int i = 0; i < km::kShellCompositeHistory; ++i) L.hist[k][i][l] = h[i];
           L.failed[k][l] = es_.point_failed[o + k] ? 1.0 : 0.0;
         }
-        L.crash[l] = any_dead_ && (node_dead_[c[0]] || node_dead_[c[1]] || node_dead_[c[2]] || node_dead_[c[3]]) ? 1.0 : 0.0;
       }
     }
-    shell_elastic_batch(p, n, L);
-    for (int l = 0; l < n; ++l)
-      if (L.ok[l] != 1.0) return false;
-    if (g.tfail > 0)  // TFAIL deletes an element: the scalar path takes the batch (finish_element)
-      for (int l = 0; l < n; ++l) {
-        const Real dt0 = es_.dt0[e0 + l] == 0 ? L.dtc[l] : es_.dt0[e0 + l];
-        if (g.tfail <= 0.1 ? tss * L.dtc[l] < g.tfail : L.dtc[l] < g.tfail * dt0) return false;
-      }
+  }
+
+  /// The element state that the kernel changes (and the resultants) of lanes [0, n) to es_.
+  void lanes_to_state(std::size_t gi, const ShellBatchParams& p, Index e0, int n, const ShellLanes& L) const {
+    const ShellGroup& g = groups_[gi];
     for (int l = 0; l < n; ++l) {
       const Index e = e0 + l;
       es_.t[e] = L.t[l];
@@ -1052,8 +1061,101 @@ class ShellStage final : public state::Stage {
         for (int k = 0; k < p.np; ++k)
           for (int i = km::kCompEpsAA; i < km::kShellCompositeHistory; ++i) he[g.points[k].hist + i] = L.hist[k][i][l];
       }
-      if (g.tfail > 0 && es_.dt0[e] == 0) es_.dt0[e] = L.dtc[l];
       for (int q = 0; q < 8; ++q) es_.resultant[e][q] = L.res[q][l];
+    }
+  }
+
+  /// Batch bi's lane block to es_ where it holds the state (before a reader or the scalar path).
+  void sync_batch(std::size_t bi) const {
+    if (!in_lanes_[bi]) return;
+    const std::size_t gi = batch_group_[bi];
+    const ShellBatchParams& p = batch_[gi];
+    alignas(64) ShellLanes L;
+    const Real* m = lane_state_.data() + lane_off_[bi];
+    for_each_lane_span(p, L, [&](Real* row, int rows, bool) {
+      std::memcpy(row, m, sizeof(Real) * kShellLanes * static_cast<std::size_t>(rows));
+      m += static_cast<std::size_t>(rows) * kShellLanes;
+    });
+    lanes_to_state(gi, p, batch_e0_[bi], batch_n_[bi], L);
+    in_lanes_[bi] = 0;
+  }
+  void sync_block(std::size_t b) const {
+    if (in_lanes_.empty()) return;
+    const std::size_t end = b + 1 < blocks_.size() ? block_batch_[b + 1] : in_lanes_.size();
+    for (std::size_t bi = block_batch_[b]; bi < end; ++bi) sync_batch(bi);
+  }
+  void sync_all() const {
+    for (std::size_t bi = 0; bi < in_lanes_.size(); ++bi) sync_batch(bi);
+  }
+  void sync_element(Index e) const {
+    if (in_lanes_.empty()) return;
+    const auto it = std::upper_bound(batch_e0_.begin(), batch_e0_.end(), e);
+    sync_batch(static_cast<std::size_t>(it - batch_e0_.begin()) - 1);
+  }
+
+  /// Elements [e0, e1) of group gi (batch bi) through the batch kernel. False, with nothing
+  /// changed (and the batch's state in es_), where the batch has a triangle or a deleted element
+  /// or a lane is degenerate, inverted or folded: the scalar path then takes these elements (and
+  /// reports them). True: the batch's state is in its lane block (in_lanes_), its forces in es_.
+  bool run_batch(std::size_t gi, std::size_t bi, Real dtp, Index e0, Index e1, Real tss, BlockStats& st) {
+    const ShellGroup& g = groups_[gi];
+    ShellBatchParams p = batch_[gi];
+    p.dt = dtp;
+    const int n = static_cast<int>(e1 - e0);
+    for (Index e = e0; e < e1; ++e)
+      if (es_.triangle[e] || es_.eroded[e] || warp_acted_[e]) {
+        sync_batch(bi);
+        return false;
+      }
+    alignas(64) ShellLanes L;
+    Real* m = lane_state_.data() + lane_off_[bi];
+    if (in_lanes_[bi]) {
+      const Real* src = m;
+      for_each_lane_span(p, L, [&](Real* row, int rows, bool input) {
+        if (input) std::memcpy(row, src, sizeof(Real) * kShellLanes * static_cast<std::size_t>(rows));
+        src += static_cast<std::size_t>(rows) * kShellLanes;
+      });
+    } else {
+      state_to_lanes(gi, p, e0, n, L);
+    }
+    const auto& nx = s_.nodes.x;
+    const auto& nv = s_.nodes.v;
+    const auto& nw = s_.nodes.w;
+    for (int l = 0; l < n; ++l) {
+      const auto& c = es_.nodes[e0 + l];
+      for (int a = 0; a < 4; ++a) {
+        const Vec3& x = nx[c[a]];
+        const Vec3& v = nv[c[a]];
+        const Vec3& w = nw[c[a]];
+        for (int i = 0; i < 3; ++i) {
+          L.x[i][a][l] = x[i];
+          L.v[i][a][l] = v[i];
+          L.w[i][a][l] = w[i];
+        }
+      }
+      if (p.composite)
+        L.crash[l] = any_dead_ && (node_dead_[c[0]] || node_dead_[c[1]] || node_dead_[c[2]] || node_dead_[c[3]]) ? 1.0 : 0.0;
+    }
+    shell_elastic_batch(p, n, L);
+    bool ok = true;
+    for (int l = 0; l < n; ++l) ok = ok && L.ok[l] == 1.0;
+    if (ok && g.tfail > 0)  // TFAIL deletes an element: the scalar path takes the batch (finish_element)
+      for (int l = 0; l < n; ++l) {
+        const Real dt0 = es_.dt0[e0 + l] == 0 ? L.dtc[l] : es_.dt0[e0 + l];
+        if (g.tfail <= 0.1 ? tss * L.dtc[l] < g.tfail : L.dtc[l] < g.tfail * dt0) ok = false;
+      }
+    if (!ok) {
+      sync_batch(bi);  // the lane block still holds the state before this cycle
+      return false;
+    }
+    for_each_lane_span(p, L, [&](const Real* row, int rows, bool) {
+      std::memcpy(m, row, sizeof(Real) * kShellLanes * static_cast<std::size_t>(rows));
+      m += static_cast<std::size_t>(rows) * kShellLanes;
+    });
+    in_lanes_[bi] = 1;
+    for (int l = 0; l < n; ++l) {
+      const Index e = e0 + l;
+      if (g.tfail > 0 && es_.dt0[e] == 0) es_.dt0[e] = L.dtc[l];
       auto& fe = es_.force[e];
       for (int q = 0; q < 24; ++q) fe[q] = L.f[q][l];
       if (L.finite[l] != 1.0 && st.non_finite < 0) st.non_finite = e;
@@ -1077,11 +1179,23 @@ class ShellStage final : public state::Stage {
   const model::Model& m_;
   state::State& s_;
   std::vector<ShellGroup> groups_;
-  ShellElementState es_;
+  /// mutable: the readers (const) first bring es_ up to date from the lane blocks (sync_batch)
+  mutable ShellElementState es_;
   std::vector<std::string> errors_, warnings_;
   std::vector<BlockRef> blocks_;
   std::vector<BlockStats> stats_;
   std::vector<ShellBatchParams> batch_;  ///< per group (np = 0: scalar path)
+  /// Batches of kShellLanes elements from each block's start (the kernel's batches): first
+  /// element, count, group; per block its first batch. The state of a batched group's batch is
+  /// kept lane-major between cycles in its block of lane_state_ (lane_off_, for_each_lane_span's
+  /// layout) while in_lanes_ is 1, and es_ then holds an older copy: the readers, restart and the
+  /// scalar path call sync_batch first. Results are those of the element order either way.
+  std::vector<std::size_t> block_batch_;
+  std::vector<Index> batch_e0_;
+  std::vector<int> batch_n_;
+  std::vector<std::size_t> batch_group_, lane_off_;
+  std::vector<Real> lane_state_;
+  mutable std::vector<std::uint8_t> in_lanes_;
   /// Per element: its warping correction acted in its last scalar-path cycle (ELFORM 10, BWC = 1);
   /// its batch then goes straight to the scalar path, which tests again each cycle.
   /// Only chooses the path (both give the same bits): not part of the restart state.
