@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: MIT
 /// @file
-/// @brief Lane-major Belytschko-Tsay / *MAT_ELASTIC batch kernel (see shell_batch.hpp). The
-/// per-lane body is straight-line code over the lanes of a batch, vectorised by GCC; on x86-64
-/// an AVX-512 or AVX2 clone is selected at load time where the CPU has it. Every expression
-/// repeats the scalar path's (shell_bt.hpp, shell_layer.hpp, shell_stage.cpp) operand order.
+/// @brief Lane-major Belytschko-Tsay / *MAT_ELASTIC batch kernel (see shell_batch.hpp). Three
+/// phases (mid-step frame and rates; layer points and resultants; current frame, forces, step),
+/// each one `omp simd` loop over all kShellLanes lanes with straight-line per-lane code (no exits,
+/// selects in place of branches, a fixed trip count), which GCC vectorises across the lanes
+/// (packed vdivpd / vsqrtpd); on x86-64 an AVX-512 or AVX2 clone is selected at load time where
+/// the CPU has it, the default clone runs SSE2. The *MAT_054/055 point loop is not vectorised
+/// (GCC 12 does not turn the failure tests' bool logic into vector selects). Every expression
+/// repeats the scalar path's (shell_bt.hpp, shell_layer.hpp, shell_stage.cpp) operand order, and
+/// a vector lane rounds as the scalar operation does (no FMA contraction, no reassociation).
 #include "fem/shell_batch.hpp"
 
 #include <cmath>
@@ -233,20 +238,29 @@ void pad_lanes(int n, int np, bool angle, bool composite, ShellLanes& L) {
   }
 }
 
+/// Lane l's corner coordinates, velocities and rotational velocities.
+[[gnu::always_inline]] inline void corners(const ShellLanes& L, int l, Real (&X)[4][3], Real (&V)[4][3], Real (&W)[4][3]) {
+#pragma GCC unroll 4
+  for (int a = 0; a < 4; ++a)
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+      X[a][i] = L.x[i][a][l];
+      V[a][i] = L.v[i][a][l];
+      W[a][i] = L.w[i][a][l];
+    }
+}
+
 /// Phase 1: the mid-step frame and the velocity strains (WARP: the warping test of ELFORM 10 and
 /// BWC = 1; EDGE: ELFORM 10's edge-sampled transverse shear).
 template <bool WARP, bool EDGE>
 [[gnu::always_inline]] inline void rates_lane(const ShellBatchParams& p, const ShellLanes& L, Scratch& S, int l) {
   const Real hdt = 0.5 * p.dt;
   Real Xm[4][3], V[4][3], W[4][3];
+  corners(L, l, Xm, V, W);
 #pragma GCC unroll 4
   for (int a = 0; a < 4; ++a)
 #pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) {
-      V[a][i] = L.v[i][a][l];
-      W[a][i] = L.w[i][a][l];
-      Xm[a][i] = L.x[i][a][l] - hdt * V[a][i];
-    }
+    for (int i = 0; i < 3; ++i) Xm[a][i] = Xm[a][i] - hdt * V[a][i];
   Geo gm;
   geometry(Xm, gm);
   const Real flat_m = WARP ? warp_flat(Xm, gm) : 1.0;
@@ -382,14 +396,7 @@ template <bool STIFF, bool WARP, bool EDGE>
 [[gnu::always_inline]] inline void forces_lane(const ShellBatchParams& p, ShellLanes& L, const Scratch& S, int l) {
   const Real dt = p.dt;
   Real X[4][3], V[4][3], W[4][3];
-#pragma GCC unroll 4
-  for (int a = 0; a < 4; ++a)
-#pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) {
-      X[a][i] = L.x[i][a][l];
-      V[a][i] = L.v[i][a][l];
-      W[a][i] = L.w[i][a][l];
-    }
+  corners(L, l, X, V, W);
   const Real t = L.t[l];
   // current frame: validity, convex corners
   Geo gc;

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -714,6 +716,48 @@ TEST(ShellBatch, CompositeLayersSameBitsAsScalarKernels) {
     EXPECT_GT(seen[4], 0) << "point failure";
     EXPECT_GT(seen[5], 50) << "lane-cycles compared after a failure";
   }
+}
+
+TEST(ShellBatch, LaneSpansCoverTheStateOnceAndFitTheLanes) {
+  // The shell stage keeps a batch's state in lane_state_rows(p) rows laid out as
+  // for_each_lane_span visits ShellLanes: the spans lie inside ShellLanes, do not overlap, add up
+  // to lane_state_rows(p) rows, and exclude the node inputs and the kernel's other outputs.
+  static fem::ShellLanes L;
+  const auto* lo = reinterpret_cast<const char*>(&L);
+  const auto* hi = lo + sizeof(L);
+  for (int np = 1; np <= fem::kShellBatchMaxNip; ++np)
+    for (int angle = 0; angle < 2; ++angle)
+      for (int comp = 0; comp < 2; ++comp) {
+        SCOPED_TRACE(testing::Message() << "np " << np << " angle " << angle << " composite " << comp);
+        fem::ShellBatchParams p;
+        p.np = np;
+        p.angle = angle != 0;
+        p.composite = comp != 0;
+        std::vector<std::pair<const char*, const char*>> spans;
+        int rows = 0, row = 0, ie_row = -1, he_row = -1;
+        fem::for_each_lane_span(p, L, [&](Real* first, int n, bool) {
+          const auto* a = reinterpret_cast<const char*>(first);
+          spans.push_back({a, a + sizeof(Real) * fem::kShellLanes * static_cast<std::size_t>(n)});
+          if (first == L.ie) ie_row = row;
+          if (first == L.he) he_row = row;
+          rows += n;
+          row += n;
+        });
+        EXPECT_EQ(rows, fem::lane_state_rows(p));
+        EXPECT_EQ(ie_row, fem::kLaneRowIe);
+        EXPECT_EQ(he_row, fem::kLaneRowHe);
+        const auto* nodes_end = reinterpret_cast<const char*>(&L.t0[0]);
+        for (std::size_t i = 0; i < spans.size(); ++i) {
+          EXPECT_GE(spans[i].first, nodes_end);  // x, v, w are gathered each cycle
+          EXPECT_LE(spans[i].second, hi);
+          EXPECT_GE(spans[i].first, lo);
+          for (std::size_t j = 0; j < i; ++j)
+            EXPECT_TRUE(spans[i].second <= spans[j].first || spans[j].second <= spans[i].first) << i << " " << j;
+          const auto* f0 = reinterpret_cast<const char*>(&L.f[0][0]);
+          const auto* f1 = reinterpret_cast<const char*>(&L.finite[0]) + sizeof(L.finite);
+          EXPECT_TRUE(spans[i].second <= f0 || spans[i].first >= f1) << "forces, steps and flags are not state";
+        }
+      }
 }
 
 }  // namespace
