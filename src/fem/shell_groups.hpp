@@ -62,7 +62,9 @@ struct ShellGroup {
   Index first = 0, count = 0;  ///< elements [first, first + count) of the stage arrays
 };
 
-/// Per-element state (element index of the stage).
+/// Per-element state (element index of the stage). For the groups that the batch kernel takes, the
+/// shell stage keeps the fields the kernel reads and writes lane-major between cycles and copies
+/// them back here before any reader (shell_stage.cpp, sync_batch).
 struct ShellElementState {
   std::vector<Id> id;
   std::vector<Index> model_index;           ///< dense index in model::ShellElements
