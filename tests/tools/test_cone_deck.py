@@ -77,20 +77,27 @@ class Model(unittest.TestCase):
         self.assertAlmostEqual(self.p["end_time"], 2 * h / math.sqrt(2 * 9.81), places=6)
 
     def test_shell_lies_on_the_cone_and_cylinder(self):
+        # the mid-surface is the body surface moved half the shell thickness inwards, so that
+        # the contact surface (t/2 outside the mid-surface) is the true cone and cylinder
         nodes = dr.nodes(self.blocks)
         shells = dr.elements(self.blocks, "ELEMENT_SHELL", 4)
         used = {n for _, _, ns in shells for n in ns}
         h, R = self.p["cone_height"], self.p["radius"]
+        t = float(dr.cards(self.blocks, "SECTION_SHELL")[0][1][0])
+        s = self.p["face_offset"]
+        self.assertAlmostEqual(s, 0.5 * t, places=12)
         top = h + self.p["cylinder_length"]
-        tan = math.tan(math.radians(60))
+        beta = math.radians(60)
         for nid in used:
             x, y, z = nodes[nid]
             self.assertGreaterEqual(min(x, y), -1e-12)
             r = math.hypot(x, y)
-            self.assertAlmostEqual(r, min(z * tan, R), delta=1e-7, msg=str((x, y, z)))
+            # distance inside the true body: to the cone face and to the cylinder face
+            to_cone = (z * math.tan(beta) - r) * math.cos(beta)
+            self.assertAlmostEqual(min(to_cone, R - r), s, delta=1e-7, msg=str((x, y, z)))
             self.assertLessEqual(z, top + 1e-9)
         self.assertAlmostEqual(max(nodes[n][2] for n in used), top, places=7)
-        self.assertAlmostEqual(min(nodes[n][2] for n in used), 0.0, places=12)
+        self.assertAlmostEqual(min(nodes[n][2] for n in used), s / math.sin(beta), places=9)
         # the tip elements are triangles (N3 = N4), the rest quadrilaterals
         tri = [ns for _, _, ns in shells if ns[2] == ns[3]]
         self.assertEqual(len(tri), self.model.n_theta)
@@ -98,8 +105,13 @@ class Model(unittest.TestCase):
     def test_rigid_mass_is_a_quarter(self):
         nodes, quads, area = self.model.geometry()
         R, h = self.model.radius, self.model.cone_height
-        exact = 0.25 * math.pi * R * math.hypot(R, h) + 0.5 * math.pi * R * \
-            self.model.cylinder_length
+        # the mid-surface: a cone of radius R - s and a cylinder up to the true body's top
+        s = self.model.face_offset
+        Ri, beta = R - s, math.radians(60)
+        hi = Ri / math.tan(beta)
+        zc = s / math.sin(beta) + hi
+        exact = 0.25 * math.pi * Ri * math.hypot(Ri, hi) + 0.5 * math.pi * Ri * \
+            (h + self.model.cylinder_length - zc)
         # faceted quarter surface: within the chord error of 12+ facets per quarter circle
         self.assertLess(abs(area - exact) / exact, 0.01)
         ro = float(dr.cards(self.blocks, "MAT_RIGID")[0][0][1])

@@ -118,7 +118,7 @@ class ConeModel:
                  stiffness="R", end_time=None, dense_dx=0.002, coarse_dx=None,
                  width_radii=WIDTH_RADII, depth_radii=DEPTH_RADII, dense_margin=DENSE_MARGIN,
                  sound_speed=None, bulk_viscosity=None, density_diffusion=None, gravity=True,
-                 n_theta=None, density=BOOM["rho"]):
+                 n_theta=None, density=BOOM["rho"], inset=0.0):
         if not 0.0 < half_angle < 90.0:
             raise DeckError("--half-angle must lie in (0, 90) degrees, got %g" % half_angle)
         self.half_angle = half_angle
@@ -154,6 +154,13 @@ class ConeModel:
         # an upper bound as the water slows the cone
         g = BOOM["g"] if gravity else 0.0
         self.penetration = self.velocity * self.end_time + 0.5 * g * self.end_time ** 2
+        if inset < 0.0 or inset >= 0.5 * radius:
+            raise DeckError("--inset must lie in [0, R / 2), got %g" % inset)
+        self.inset = inset
+        # the shell mid-surface lies face_offset inside the true body surface: half the shell
+        # thickness (the contact surface of a shell lies t/2 outside its mid-surface, so the
+        # outer contact surface is the true body) plus the diagnostic inset
+        self.face_offset = 0.5 * SHELL_THICKNESS + inset
         self.n_theta = n_theta if n_theta is not None else max(6, int(math.ceil(
             0.5 * math.pi * radius / (2.0 * dense_dx))))
         self._layout()
@@ -203,17 +210,30 @@ class ConeModel:
 
     def geometry(self):
         """Quarter shell of the cone (and the rear cylinder): nodes [(x, y, z)], quads
-        [(n1, n2, n3, n4)] (0-based; the tip elements are triangles with n3 = n4), area."""
+        [(n1, n2, n3, n4)] (0-based; the tip elements are triangles with n3 = n4), area.
+
+        The mid-surface is the body surface moved face_offset inwards along its normal: a cone
+        of the same half angle with its tip face_offset / sin(half angle) above the true tip,
+        and a cylinder of radius R - face_offset, joined where they meet (just above the true
+        shoulder); the top stays where the true body's modelled top is."""
         R, h = self.radius, self.cone_height
+        beta = math.radians(self.half_angle)
+        s = self.face_offset
+        z0 = s / math.sin(beta)
+        Ri = R - s
+        hi = Ri / math.tan(beta)           # height of the inset cone, tip to shoulder
+        top = h + self.cylinder_length
         nt = self.n_theta
-        slant = math.hypot(R, h)
+        slant = math.hypot(Ri, hi)
         ns = max(2, int(math.ceil(slant / self.dense_dx)))
         # rings along the generatrix (radius, z); ring 0 is the tip
-        rings = [(R * i / ns, h * i / ns) for i in range(ns + 1)]
-        if self.cylinder_length > EPS:
-            nc = max(1, int(math.ceil(self.cylinder_length / (2.0 * self.dense_dx))))
-            rings += [(R, h + self.cylinder_length * k / nc) for k in range(1, nc + 1)]
-        nodes = [(0.0, 0.0, 0.0)]
+        rings = [(Ri * i / ns, z0 + hi * i / ns) for i in range(ns + 1)]
+        length = top - (z0 + hi)
+        if length > EPS:
+            nc = max(1, int(math.ceil(length / (2.0 * self.dense_dx))))
+            rings += [(Ri, z0 + hi + length * k / nc) for k in range(1, nc + 1)]
+        tip = (0.0, 0.0, z0)
+        nodes = [tip]
         ring_ids = [[0] * (nt + 1)]
         for r, z in rings[1:]:
             ids = []
@@ -277,6 +297,7 @@ class DeckWriter:
             "body_part": PID_CONE, "vertical_axis": "z",
             "bulk_viscosity": list(m.bulk_viscosity) if m.bulk_viscosity else None,
             "density_diffusion": m.density_diffusion,
+            "face_offset": float("%.12g" % m.face_offset), "inset": m.inset,
         }
 
     def write(self, fh):
@@ -304,6 +325,13 @@ class DeckWriter:
             % (m.mass, m.model_mass(), ro, area, SHELL_THICKNESS),
             "          impact speed %.6g m/s = sqrt(2 g H), H = %.6g m; gravity %s"
             % (m.velocity, m.height, "on" if m.gravity else "off"),
+            "contact:  shell mid-surface %.6g m inside the body surface (half the shell "
+            "thickness%s): the contact surface," % (
+                m.face_offset, (" + inset %.6g m, a diagnostic" % m.inset) if m.inset else ""),
+            "          t/2 outside the mid-surface, is the %s; the particles (SAST = spacing) "
+            "stop half a spacing" % ("body surface" if not m.inset else "inset surface"),
+            "          from it, so the water's edge, half a spacing beyond the outer particle "
+            "centres, meets it",
             "bath:     quarter tank %.6g x %.6g m, depth %.6g m (walls %g R from the axis, bottom "
             "%g R below the deepest tip position %.4g m)" % (
                 m.half_width, m.half_width, m.depth, m.width_radii, m.depth_radii,
