@@ -249,3 +249,10 @@ endforeach()
 add_test(NAME cli_energy_warning
          COMMAND /usr/bin/python3 ${_cli}/energy_warning_test.py $<TARGET_FILE:pontoon> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_energy_warning PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# Buoyancy of a fixed rigid square in still SPH water: with the contact surface on the body the
+# water's edge meets it (within 6 % of rho g V), with it half a spacing inside the water sees a
+# thinner body (tests/cli/sph_buoyancy_test.py, docs/contact.md "Contact thickness").
+add_test(NAME cli_contact_sph_buoyancy
+         COMMAND /usr/bin/python3 ${_cli}/sph_buoyancy_test.py $<TARGET_FILE:pontoon>)
+set_tests_properties(cli_contact_sph_buoyancy PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
