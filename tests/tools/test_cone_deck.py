@@ -185,6 +185,27 @@ class Model(unittest.TestCase):
         self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
         self.assertIn("0 error(s), 0 ignored input(s)", proc.stdout + proc.stderr)
 
+    def test_inset_moves_the_contact_surface_inwards(self):
+        # --inset d: the mid-surface d deeper inside the body, the mass unchanged
+        m = cone.ConeModel(60.0, dense_dx=0.004, coarse_dx=0.008, inset=0.002)
+        self.assertAlmostEqual(m.face_offset, 0.5 * cone.SHELL_THICKNESS + 0.002, places=15)
+        nodes, _, area = m.geometry()
+        beta = math.radians(60.0)
+        for x, y, z in nodes:
+            r = math.hypot(x, y)
+            to_cone = (z * math.tan(beta) - r) * math.cos(beta)
+            self.assertAlmostEqual(min(to_cone, m.radius - r), m.face_offset, delta=1e-9)
+        path = os.path.join(self.tmp.name, "inset.k")
+        status, err = write(path, ["--case", "SR60100", "--dense-dx", "0.004", "--coarse-dx",
+                                   "0.008", "--inset", "0.002"])
+        self.assertEqual(status, 0, err)
+        p = cone.read_deck_parameters(path)
+        self.assertAlmostEqual(p["inset"], 0.002)
+        self.assertAlmostEqual(p["face_offset"], m.face_offset, places=12)
+        blocks = dr.read_deck(path)
+        ro = float(dr.cards(blocks, "MAT_RIGID")[0][0][1])
+        self.assertAlmostEqual(ro * area * cone.SHELL_THICKNESS / (0.58958 / 4), 1.0, places=6)
+
 
 class Options(unittest.TestCase):
     def setUp(self):
@@ -209,7 +230,9 @@ class Options(unittest.TestCase):
                            (["--half-angle", "33"], "head mass"),
                            (["--case", "SR60100", "--dense-dx", "0.004", "--coarse-dx",
                              "0.002"], "coarse"),
-                           (["--case", "SR60100", "--width-radii", "1"], "width")):
+                           (["--case", "SR60100", "--width-radii", "1"], "width"),
+                           (["--case", "SR60100", "--inset", "-0.001"], "--inset"),
+                           (["--case", "SR60100", "--inset", "0.013"], "--inset")):
             status, err = write(self.out, args)
             self.assertEqual(status, 2, (args, err))
             self.assertIn(text, err, args)
