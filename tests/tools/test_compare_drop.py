@@ -133,6 +133,22 @@ class Synthetic(unittest.TestCase):
         self.assertAlmostEqual(v_mean, expect, places=4)
         self.assertLess(r["end_speed_sim"], v_mean)
 
+    def test_immersion_impulse(self):
+        r = self.res
+        # 0 to h / V: the same pulse shape, so the impulse scales with the peak (10.3 / 10)
+        h = 0.026 / math.tan(math.radians(60.0))
+        t_imm = h / math.sqrt(2 * G)
+        self.assertAlmostEqual(r["immersion_time"], t_imm, places=12)
+        t = np.linspace(0.0, t_imm, 20001)
+        self.assertAlmostEqual(r["immersion_impulse_trials"][1], np.trapz(bump(t, 10.0), t),
+                               delta=2e-3 * r["immersion_impulse_trials"][1])
+        lo, mean, hi = r["immersion_impulse_trials"]
+        self.assertLess(lo, mean)
+        self.assertLess(mean, hi)
+        self.assertAlmostEqual(r["immersion_impulse_error_pct"], 3.0, delta=0.3)
+        late = dc.compare(self.outside, self.deck, data=self.data, plots=False)
+        self.assertGreater(late["immersion_impulse_error_pct"], 20.0)
+
     def test_onset_alignment(self):
         # trials recorded 0.4 ms late: --align onset shifts the run by about that
         late = os.path.join(self.tmp.name, "late")

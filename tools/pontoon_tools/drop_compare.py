@@ -243,6 +243,16 @@ def compare(run_dir, deck, data=DEFAULT_DATA, case=None, plot_dir=None, plots=Tr
         return params["velocity"] - g * float(np.trapz(reading - 1.0, grid))
     v_trials = [speed(c) for c in curves]
     v_sim = speed(sim)
+    # impulse of the water force while the cone immerses (t = 0 to h / V, the tip sinking the
+    # cone height): the slam phase as one number that the sampling phase and the spikes of
+    # the contact force hardly move
+    t_imm = min(float(t_end), params["cone_height"] / params["velocity"])
+    imm = np.linspace(0.0, t_imm, 1001)
+
+    def impulse(reading):
+        return float(np.trapz(np.interp(imm, grid, reading), imm))
+    j_trials = [impulse(c) for c in curves]
+    j_sim = impulse(sim)
     rms = float(np.sqrt(np.mean((sim - mean) ** 2)))
     result = {
         "case": case, "data": data, "run_dir": run_dir, "deck": deck,
@@ -273,6 +283,10 @@ def compare(run_dir, deck, data=DEFAULT_DATA, case=None, plot_dir=None, plots=Tr
         "end_speed_error_pct": _pct(v_sim, float(np.mean(v_trials))),
         "speed_loss_error_pct": _pct(params["velocity"] - v_sim,
                                      params["velocity"] - float(np.mean(v_trials))),
+        "immersion_time": t_imm,
+        "immersion_impulse_trials": [min(j_trials), float(np.mean(j_trials)), max(j_trials)],
+        "immersion_impulse_sim": j_sim,
+        "immersion_impulse_error_pct": _pct(j_sim, float(np.mean(j_trials))),
     }
     if plots:
         import os
