@@ -39,22 +39,23 @@ void band_force_rows(const PairArrays& a, const Real* AA, const BP& bp, Real* T)
   }
 }
 
-/// Interface-band share of the density rate: -W_ij (a_i - a_j) . v_ij for band-band pairs.
-template <int D, class K>
-void band_density_rows(const PairArrays& a, const Real* AA, const std::uint8_t* SF, Real* DRHO, std::uint32_t b,
-                       std::uint32_t e, Real kappa2, const PairHRule& ph) {
-  const Real *X = a.x, *V = a.v, *M = a.m, *H = a.h;
-  for (std::uint32_t i = b; i < e; ++i) {
-    if (!SF[i]) continue;
-    const Real hi = H[i], mi = M[i];
+/// Interface-band share of the density rate: -W_ij (a_i - a_j) . v_ij for band-band pairs. It walks
+/// the slab's band pairs of interface_solve (the band-band pairs inside the support, in row and
+/// list order, with their W_ij): the same sums in the same order as a pass over the band rows'
+/// neighbour lists, without the distance tests.
+template <int D, class BP>
+void band_density_rows(const PairArrays& a, const Real* AA, const BP& bp, Real* DRHO) {
+  const Real *V = a.v, *M = a.m;
+  std::uint32_t k = 0;
+  for (std::size_t r = 0; r < bp.row.size(); ++r) {
+    const std::uint32_t i = bp.row[r];
+    const Real mi = M[i];
     Real drho = 0;
-    for (std::uint32_t k = a.nbb[i]; k < a.nbb[i + 1]; ++k) {
-      const std::uint32_t j = a.nb[k];
-      Real r, hij;
-      if (!SF[j] || !band_pair<D>(X, H, i, j, hi, kappa2, ph, r, hij)) continue;
+    for (; k < bp.row_end[r]; ++k) {
+      const std::uint32_t j = bp.j[k];
       Real dav = 0;
       for (int d = 0; d < D; ++d) dav += (AA[3 * i + d] - AA[3 * j + d]) * (V[3 * i + d] - V[3 * j + d]);
-      const Real w = -K::w(r, hij) * dav;
+      const Real w = -bp.w[k] * dav;
       drho += M[j] * w;
       if (j < a.n) DRHO[j] += mi * w;
     }
@@ -403,26 +404,18 @@ void System::interface_solve() {
 }
 
 template void System::interface_solve<2, kernels::sph::CubicBSpline<2>>();
-template void detail::band_density_rows<2, kernels::sph::CubicBSpline<2>>(const PairArrays&, const Real*, const std::uint8_t*, Real*,
-    std::uint32_t, std::uint32_t, Real, const PairHRule&);
 template void System::interface_solve<2, kernels::sph::QuinticSpline<2>>();
-template void detail::band_density_rows<2, kernels::sph::QuinticSpline<2>>(const PairArrays&, const Real*, const std::uint8_t*, Real*,
-    std::uint32_t, std::uint32_t, Real, const PairHRule&);
 template void System::interface_solve<2, kernels::sph::WendlandC2<2>>();
-template void detail::band_density_rows<2, kernels::sph::WendlandC2<2>>(const PairArrays&, const Real*, const std::uint8_t*, Real*,
-    std::uint32_t, std::uint32_t, Real, const PairHRule&);
 template void detail::band_force_rows<2, System::Impl::BandPairs>(const PairArrays&, const Real*,
     const System::Impl::BandPairs&, Real*);
+template void detail::band_density_rows<2, System::Impl::BandPairs>(const PairArrays&, const Real*,
+    const System::Impl::BandPairs&, Real*);
 template void System::interface_solve<3, kernels::sph::CubicBSpline<3>>();
-template void detail::band_density_rows<3, kernels::sph::CubicBSpline<3>>(const PairArrays&, const Real*, const std::uint8_t*, Real*,
-    std::uint32_t, std::uint32_t, Real, const PairHRule&);
 template void System::interface_solve<3, kernels::sph::QuinticSpline<3>>();
-template void detail::band_density_rows<3, kernels::sph::QuinticSpline<3>>(const PairArrays&, const Real*, const std::uint8_t*, Real*,
-    std::uint32_t, std::uint32_t, Real, const PairHRule&);
 template void System::interface_solve<3, kernels::sph::WendlandC2<3>>();
-template void detail::band_density_rows<3, kernels::sph::WendlandC2<3>>(const PairArrays&, const Real*, const std::uint8_t*, Real*,
-    std::uint32_t, std::uint32_t, Real, const PairHRule&);
 template void detail::band_force_rows<3, System::Impl::BandPairs>(const PairArrays&, const Real*,
+    const System::Impl::BandPairs&, Real*);
+template void detail::band_density_rows<3, System::Impl::BandPairs>(const PairArrays&, const Real*,
     const System::Impl::BandPairs&, Real*);
 
 }  // namespace pontoon::sph

@@ -324,7 +324,9 @@ void System::density_k() {
     arr.dd4 = R4;
   }
   if constexpr (std::is_same_v<K, kernels::sph::CubicBSpline<D>>) {
-    if (simd_ && use_simd512() && I.xh.size() == 4 * P.storage_size()) {
+    // (Multi: the band pairs of this step's interface_solve, one list per slab.)
+    if (simd_ && use_simd512() && I.xh.size() == 4 * P.storage_size() &&
+        (!Multi || I.band_pairs.size() + 1 == I.slab_begin.size())) {
       // x, h, m as packed by the forces pass of this step; v is v^{n+1/2} now.
       const PairCoefs pc{0, 0, kappa2, ph, dcoef};
       const std::size_t ns = P.storage_size();
@@ -342,8 +344,8 @@ void System::density_k() {
       for_each_slab(I.slab_begin, I.colour,
                     [&](std::uint32_t b, std::uint32_t e) { density_rows_simd<D>(packed, DRHO0, DE0, b, e, pc); });
       if constexpr (Multi)
-        for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t b, std::uint32_t e) {
-          band_density_rows<D, K>(arr, AA0, SF0, DRHO0, b, e, kappa2, ph);
+        for_each_slab(I.slab_begin, I.colour, [&](std::uint32_t, std::uint32_t, std::uint32_t slab) {
+          band_density_rows<D>(arr, AA0, I.band_pairs[slab], DRHO0);
         });
       return;
     }

@@ -270,9 +270,8 @@ inline bool band_pair(const Real* X, const Real* H, std::uint32_t i, std::uint32
 template <int D, class BP>
 void band_force_rows(const PairArrays& a, const Real* AA, const BP& bp, Real* T);
 /// Interface-band share of the density rate (multires.cpp).
-template <int D, class K>
-void band_density_rows(const PairArrays& a, const Real* AA, const std::uint8_t* SF, Real* DRHO, std::uint32_t b,
-                       std::uint32_t e, Real kappa2, const PairHRule& ph);
+template <int D, class BP>
+void band_density_rows(const PairArrays& a, const Real* AA, const BP& bp, Real* DRHO);
 
 /// The AVX-512 pair loops (pair_simd.cpp): true where the CPU has AVX-512F and
 /// PONTOON_SPH_SIMD is not 0.
