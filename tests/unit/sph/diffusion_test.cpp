@@ -17,13 +17,7 @@ using namespace pontoon;
 
 namespace {
 
-/// True where the pair loops can take the AVX-512 path (the CPU has AVX-512F and
-/// PONTOON_SPH_SIMD does not switch it off).
-bool simd_available() {
-  const char* env = std::getenv("PONTOON_SPH_SIMD");
-  if (env && env[0] == '0') return false;
-  return __builtin_cpu_supports("avx512f") != 0;
-}
+using sph::test::simd_available;
 
 struct SettleResult {
   Real p_floor = 0;        ///< floor pressure at the end (two lowest layers, extrapolated to y = 0)

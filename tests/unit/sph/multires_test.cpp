@@ -326,6 +326,57 @@ TEST(SphMultiResolution, OneVsTwoThreadsBitIdentical) {
   EXPECT_TRUE(sph::test::identical(run(1), run(2)));
 }
 
+// The AVX-512 loops with the band passes after them (band_force_rows, band_density_rows over the
+// band pairs of interface_solve) against the scalar loops with the band terms inside the pair
+// loop: two blocks of different h0 colliding at 2 U (a moving band, so the band terms of the
+// density rate and the forces act), with and without density diffusion. The sums run in other
+// orders and the vector loops fuse some products, so the two agree to round-off only; the bound
+// 1e-9 is round-off growth room, as in SphPairLoops.SimdMatchesScalar2D.
+TEST(SphMultiResolution, SimdMatchesScalarCollidingBlocks2D) {
+  if (!sph::test::simd_available()) GTEST_SKIP() << "no AVX-512F on this CPU (or PONTOON_SPH_SIMD=0)";
+  const Real cslh = 1.2, U = 1.0;
+  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
+  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
+  const Real L = nc * dxc, gap = 1e-3;
+  for (const Real ddelta : {0.0, 0.1}) {
+    model::Model m;
+    m.sph_control.idim = 2;
+    m.sph_control.ddelta = ddelta;
+    sph::testing::FluidSpec f;
+    f.c0 = 20 * U;
+    const Index coarse = sph::testing::add_fluid_part(m, 1, f);
+    const Index fine = sph::testing::add_fluid_part(m, 2, f);
+    sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
+    sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+    auto run = [&](bool simd) {
+      sph::Options opt;
+      opt.simd = simd;
+      sph::testing::Driver drv(m, opt);
+      drv.initialize(Vec3::Zero());
+      auto& P = drv.particles();
+      for (std::size_t k = 0; k < P.n; ++k) P.v[k] = Vec3(P.part[k] == 0 ? U : -U, 0, 0);
+      for (int c = 0; c < 150; ++c) drv.step();
+      return sph::test::snapshot(P);
+    };
+    const auto a = run(true), b = run(false);
+    Real dx = 0, dv = 0, drho = 0, de = 0, vmin = U;
+    for (std::size_t k = 0; k < a.x.size(); ++k) {
+      vmin = std::min(vmin, std::abs(a.v[k][0]));
+      dx = std::max(dx, (a.x[k] - b.x[k]).norm() / dxf);
+      dv = std::max(dv, (a.v[k] - b.v[k]).norm() / U);
+      drho = std::max(drho, std::abs(a.rho[k] / b.rho[k] - 1));
+      de = std::max(de, std::abs(a.e[k] - b.e[k]) / (U * U));
+    }
+    std::printf("[multi-resolution simd vs scalar, DDELTA %.1f, 150 cycles] slowest |v_x| %.2f U; max |dx|/dx %.2e, "
+                "|dv|/U %.2e, |drho|/rho %.2e, |de|/U^2 %.2e\n", ddelta, vmin / U, dx, dv, drho, de);
+    EXPECT_LT(vmin, 0.5 * U);  // the blocks met and slowed each other: the band terms acted
+    EXPECT_LT(dx, 1e-9);
+    EXPECT_LT(dv, 1e-9);
+    EXPECT_LT(drho, 1e-9);
+    EXPECT_LT(de, 1e-9);
+  }
+}
+
 // The same column with the plain sum form (Options::interface_correction = false), for the record
 // in docs/sph.md: it does not stay hydrostatic at the interface. Run with
 // --gtest_also_run_disabled_tests.

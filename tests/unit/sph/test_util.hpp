@@ -4,6 +4,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "sph/testing.hpp"
@@ -33,6 +34,14 @@ inline Snapshot snapshot_by_id(const state::ParticleSet& P) {
     s.x[o] = P.x[k]; s.v[o] = P.v[k]; s.rho[o] = P.rho[k]; s.e[o] = P.e[k]; s.h[o] = P.h[k];
   }
   return s;
+}
+
+/// True where the pair loops can take the AVX-512 path (the CPU has AVX-512F and
+/// PONTOON_SPH_SIMD does not switch it off).
+inline bool simd_available() {
+  const char* env = std::getenv("PONTOON_SPH_SIMD");
+  if (env && env[0] == '0') return false;
+  return __builtin_cpu_supports("avx512f") != 0;
 }
 
 /// Bit-level equality of two snapshots.
