@@ -225,6 +225,29 @@ TEST(SphMultiResolution, Slow_StackedPartsAtRest3D) {
   EXPECT_LE(r.vmax, c.vmax);
 }
 
+namespace {
+
+/// Two 2-D blocks, CONT = 0: 12 x 12 coarse particles (h0 = 2.0 mm, CSLH 1.2) at the origin and
+/// a fine block (h0 = 0.75 mm) of the same size `gap` to its right; c0 = 20 U (U = 1 m/s).
+model::Model colliding_blocks(Real gap, Real ddelta = 0) {
+  const Real cslh = 1.2, U = 1.0;
+  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
+  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
+  const Real L = nc * dxc;
+  model::Model m;
+  m.sph_control.idim = 2;
+  m.sph_control.ddelta = ddelta;
+  sph::testing::FluidSpec f;
+  f.c0 = 20 * U;
+  const Index coarse = sph::testing::add_fluid_part(m, 1, f);
+  const Index fine = sph::testing::add_fluid_part(m, 2, f);
+  sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
+  sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+  return m;
+}
+
+}  // namespace
+
 // Particles entering and leaving the band: a coarse block (h0 = 2.0 mm) and a fine block
 // (h0 = 0.75 mm) start apart (no band) and collide at +-U, 2D, no walls, no gravity, c = 20 U.
 // The band forms between two free surfaces as they meet and changes every step. Before the set
@@ -235,18 +258,8 @@ TEST(SphMultiResolution, Slow_StackedPartsAtRest3D) {
 // time-integration error of the impulsive collision), no particle faster than 5 U (corner
 // particles are thrown off at 3.45 U, 3.2 U with the plain sum form).
 TEST(SphMultiResolution, CollidingBlocksBandForms2D) {
-  const Real cslh = 1.2, U = 1.0;
-  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
-  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
-  const Real L = nc * dxc, gap = 5e-3;
-  model::Model m;
-  m.sph_control.idim = 2;
-  sph::testing::FluidSpec f;
-  f.c0 = 20 * U;
-  const Index coarse = sph::testing::add_fluid_part(m, 1, f);
-  const Index fine = sph::testing::add_fluid_part(m, 2, f);
-  sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
-  sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+  const Real U = 1.0;
+  const model::Model m = colliding_blocks(5e-3);
   sph::testing::Driver drv(m);
   drv.initialize(Vec3::Zero());
   auto& P = drv.particles();
@@ -334,20 +347,9 @@ TEST(SphMultiResolution, OneVsTwoThreadsBitIdentical) {
 // 1e-9 is round-off growth room, as in SphPairLoops.SimdMatchesScalar2D.
 TEST(SphMultiResolution, SimdMatchesScalarCollidingBlocks2D) {
   if (!sph::test::simd_available()) GTEST_SKIP() << "no AVX-512F on this CPU (or PONTOON_SPH_SIMD=0)";
-  const Real cslh = 1.2, U = 1.0;
-  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
-  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
-  const Real L = nc * dxc, gap = 1e-3;
+  const Real U = 1.0, dxf = 0.75e-3 / 1.2;
   for (const Real ddelta : {0.0, 0.1}) {
-    model::Model m;
-    m.sph_control.idim = 2;
-    m.sph_control.ddelta = ddelta;
-    sph::testing::FluidSpec f;
-    f.c0 = 20 * U;
-    const Index coarse = sph::testing::add_fluid_part(m, 1, f);
-    const Index fine = sph::testing::add_fluid_part(m, 2, f);
-    sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
-    sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+    const model::Model m = colliding_blocks(1e-3, ddelta);
     auto run = [&](bool simd) {
       sph::Options opt;
       opt.simd = simd;
