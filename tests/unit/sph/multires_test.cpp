@@ -225,6 +225,29 @@ TEST(SphMultiResolution, Slow_StackedPartsAtRest3D) {
   EXPECT_LE(r.vmax, c.vmax);
 }
 
+namespace {
+
+/// Two 2-D blocks, CONT = 0: 12 x 12 coarse particles (h0 = 2.0 mm, CSLH 1.2) at the origin and
+/// a fine block (h0 = 0.75 mm) of the same size `gap` to its right; c0 = 20 U (U = 1 m/s).
+model::Model colliding_blocks(Real gap, Real ddelta = 0) {
+  const Real cslh = 1.2, U = 1.0;
+  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
+  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
+  const Real L = nc * dxc;
+  model::Model m;
+  m.sph_control.idim = 2;
+  m.sph_control.ddelta = ddelta;
+  sph::testing::FluidSpec f;
+  f.c0 = 20 * U;
+  const Index coarse = sph::testing::add_fluid_part(m, 1, f);
+  const Index fine = sph::testing::add_fluid_part(m, 2, f);
+  sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
+  sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+  return m;
+}
+
+}  // namespace
+
 // Particles entering and leaving the band: a coarse block (h0 = 2.0 mm) and a fine block
 // (h0 = 0.75 mm) start apart (no band) and collide at +-U, 2D, no walls, no gravity, c = 20 U.
 // The band forms between two free surfaces as they meet and changes every step. Before the set
@@ -235,18 +258,8 @@ TEST(SphMultiResolution, Slow_StackedPartsAtRest3D) {
 // time-integration error of the impulsive collision), no particle faster than 5 U (corner
 // particles are thrown off at 3.45 U, 3.2 U with the plain sum form).
 TEST(SphMultiResolution, CollidingBlocksBandForms2D) {
-  const Real cslh = 1.2, U = 1.0;
-  const Real dxc = 2.0e-3 / cslh, dxf = 0.75e-3 / cslh;
-  const int nc = 12, nf = static_cast<int>(std::lround(nc * dxc / dxf));
-  const Real L = nc * dxc, gap = 5e-3;
-  model::Model m;
-  m.sph_control.idim = 2;
-  sph::testing::FluidSpec f;
-  f.c0 = 20 * U;
-  const Index coarse = sph::testing::add_fluid_part(m, 1, f);
-  const Index fine = sph::testing::add_fluid_part(m, 2, f);
-  sph::testing::add_block(m, coarse, 2, dxc, Vec3::Zero(), nc, nc, 1);
-  sph::testing::add_block(m, fine, 2, dxf, Vec3(L + gap, 0, 0), nf, nf, 1);
+  const Real U = 1.0;
+  const model::Model m = colliding_blocks(5e-3);
   sph::testing::Driver drv(m);
   drv.initialize(Vec3::Zero());
   auto& P = drv.particles();
@@ -324,6 +337,46 @@ TEST(SphMultiResolution, OneVsTwoThreadsBitIdentical) {
     return sph::test::snapshot(drv.particles());
   };
   EXPECT_TRUE(sph::test::identical(run(1), run(2)));
+}
+
+// The AVX-512 loops with the band passes after them (band_force_rows, band_density_rows over the
+// band pairs of interface_solve) against the scalar loops with the band terms inside the pair
+// loop: two blocks of different h0 colliding at 2 U (a moving band, so the band terms of the
+// density rate and the forces act), with and without density diffusion. The sums run in other
+// orders and the vector loops fuse some products, so the two agree to round-off only; the bound
+// 1e-9 is round-off growth room, as in SphPairLoops.SimdMatchesScalar2D.
+TEST(SphMultiResolution, SimdMatchesScalarCollidingBlocks2D) {
+  if (!sph::test::simd_available()) GTEST_SKIP() << "no AVX-512F on this CPU (or PONTOON_SPH_SIMD=0)";
+  const Real U = 1.0, dxf = 0.75e-3 / 1.2;
+  for (const Real ddelta : {0.0, 0.1}) {
+    const model::Model m = colliding_blocks(1e-3, ddelta);
+    auto run = [&](bool simd) {
+      sph::Options opt;
+      opt.simd = simd;
+      sph::testing::Driver drv(m, opt);
+      drv.initialize(Vec3::Zero());
+      auto& P = drv.particles();
+      for (std::size_t k = 0; k < P.n; ++k) P.v[k] = Vec3(P.part[k] == 0 ? U : -U, 0, 0);
+      for (int c = 0; c < 150; ++c) drv.step();
+      return sph::test::snapshot(P);
+    };
+    const auto a = run(true), b = run(false);
+    Real dx = 0, dv = 0, drho = 0, de = 0, vmin = U;
+    for (std::size_t k = 0; k < a.x.size(); ++k) {
+      vmin = std::min(vmin, std::abs(a.v[k][0]));
+      dx = std::max(dx, (a.x[k] - b.x[k]).norm() / dxf);
+      dv = std::max(dv, (a.v[k] - b.v[k]).norm() / U);
+      drho = std::max(drho, std::abs(a.rho[k] / b.rho[k] - 1));
+      de = std::max(de, std::abs(a.e[k] - b.e[k]) / (U * U));
+    }
+    std::printf("[multi-resolution simd vs scalar, DDELTA %.1f, 150 cycles] slowest |v_x| %.2f U; max |dx|/dx %.2e, "
+                "|dv|/U %.2e, |drho|/rho %.2e, |de|/U^2 %.2e\n", ddelta, vmin / U, dx, dv, drho, de);
+    EXPECT_LT(vmin, 0.5 * U);  // the blocks met and slowed each other: the band terms acted
+    EXPECT_LT(dx, 1e-9);
+    EXPECT_LT(dv, 1e-9);
+    EXPECT_LT(drho, 1e-9);
+    EXPECT_LT(de, 1e-9);
+  }
 }
 
 // The same column with the plain sum form (Options::interface_correction = false), for the record
