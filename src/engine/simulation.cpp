@@ -561,7 +561,9 @@ state::Frame Simulation::frame() const {
   f.time = time_;
   f.cycle = cycle_;
   for (const auto& st : schedule_.stages()) st->contribute_frame(f);
-  state::HistorySample h = sample(0);
+  // The frame takes the global and per-part sums only: ask for the matsum records, not for the
+  // per-entity ones (sphout, elout) that a sample with no bit set would also build.
+  state::HistorySample h = sample(state::kMatsum);
   f.global = h.global;
   f.parts = std::move(h.parts);
   return f;

@@ -85,8 +85,11 @@ vtkSmartPointer<vtkPoints> make_points(const state::FrameBlock& b) {
   auto pts = vtkSmartPointer<vtkPoints>::New();
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(b.points.size()));
+  auto* dst = static_cast<double*>(pts->GetVoidPointer(0));
   for (std::size_t i = 0; i < b.points.size(); ++i) {
-    pts->SetPoint(static_cast<vtkIdType>(i), b.points[i].x(), b.points[i].y(), b.points[i].z());
+    dst[3 * i] = b.points[i].x();
+    dst[3 * i + 1] = b.points[i].y();
+    dst[3 * i + 2] = b.points[i].z();
   }
   return pts;
 }
@@ -121,8 +124,10 @@ vtkSmartPointer<vtkDataSet> make_dataset(const state::FrameBlock& b, const state
     vtkNew<vtkIdTypeArray> offsets, conn;
     offsets->SetNumberOfTuples(static_cast<vtkIdType>(np + 1));
     conn->SetNumberOfTuples(static_cast<vtkIdType>(np));
-    for (std::size_t i = 0; i <= np; ++i) offsets->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
-    for (std::size_t i = 0; i < np; ++i) conn->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
+    vtkIdType* po = offsets->GetPointer(0);
+    vtkIdType* pc = conn->GetPointer(0);
+    for (std::size_t i = 0; i <= np; ++i) po[i] = static_cast<vtkIdType>(i);
+    for (std::size_t i = 0; i < np; ++i) pc[i] = static_cast<vtkIdType>(i);
     vtkNew<vtkCellArray> verts;
     verts->SetData(offsets, conn);
     pd->SetVerts(verts);
