@@ -120,7 +120,9 @@ void System::rebuild() {
     hmax = std::max(hmax, P.h[k]);
   }
   if (!(hmax > 0)) hmax = 1;
-  skin_ = opt_.skin_fraction * kappa_ * hmax;
+  // Multi-rate stepping in a scene of several h0 pins the particles listed by the interface band
+  // at level 0: a shorter skin there (Options::skin_fraction_multirate).
+  skin_ = (lmax_ > 0 && multires_ ? opt_.skin_fraction_multirate : opt_.skin_fraction) * kappa_ * hmax;
   const Real reach = kappa_ * hmax + skin_;
   I.cell = reach / opt_.cell_divisions;
   I.origin = (lo.array().isFinite().all() ? lo : Vec3::Zero()) - Vec3::Constant(2 * reach);

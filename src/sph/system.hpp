@@ -62,7 +62,10 @@ enum class PairH { Max, Mean };
 /// Tunables that are not LS-DYNA fields (documented in docs/sph.md).
 struct Options {
   PairH pair_h = PairH::Max;
-  Real skin_fraction = 0.05;   ///< Verlet skin as a fraction of the largest support radius
+  Real skin_fraction = 0.15;   ///< Verlet skin as a fraction of the largest support radius (docs/sph.md)
+  /// The skin with multi-rate stepping (LMAX > 0): the level choice keeps every particle listed
+  /// by an interface particle at level 0, so longer lists would pin more of them.
+  Real skin_fraction_multirate = 0.05;
   int cell_divisions = 2;      ///< cells per support radius (2: 5^d cell stencil)
   /// Multi-resolution scenes (CONT = 0 parts of different h0): the particles with a neighbour of
   /// another h0 use the interface pair gradient G_ij = grad W_ij - (a_i - a_j) W_ij with
