@@ -1199,6 +1199,22 @@ def read_mat054(path, mid=None):
                                                  % mid))
 
 
+def edge_pair(m, plus, minus, dof, value):
+    """Equal and opposite edge loads: +value on the nodes of `plus`, -value on those of
+    `minus`, each split over its edge by split_edge()."""
+    for nids, sign in ((plus, 1.0), (minus, -1.0)):
+        for nid, wk in zip(nids, split_edge(nids, m.coords)):
+            m.add_load(nid, dof, sign * value * wk)
+
+
+def hold_three_corners(m, ids, nx, ny):
+    """Statically determinate supports of a free x-y panel: corner (0,0) in x, y, z, (L,0) in y,
+    z, (0,b) in z; they take rigid motion only."""
+    m.spc("corner (0,0): ux = uy = uz = 0", [ids[0][0]], (1, 1, 1, 0, 0, 0))
+    m.spc("corner (L,0): uy = uz = 0", [ids[nx][0]], (0, 1, 1, 0, 0, 0))
+    m.spc("corner (0,b): uz = 0", [ids[0][ny]], (0, 0, 1, 0, 0, 0))
+
+
 def laminate_strip(layup, ply_t, ply, drive, length, width, nx, ny, value, elform=2,
                    ramp_periods=4, hold_periods=2):
     angles = parse_layup(layup)
@@ -1259,13 +1275,8 @@ def laminate_strip(layup, ply_t, ply, drive, length, width, nx, ny, value, elfor
         for nid, wk in zip(bottom, split_edge(bottom, m.coords)):
             m.add_load(nid, 1, -value * wk)
         side = value * width / length
-        for nid, wk in zip(right, split_edge(right, m.coords)):
-            m.add_load(nid, 2, side * wk)
-        for nid, wk in zip(left, split_edge(left, m.coords)):
-            m.add_load(nid, 2, -side * wk)
-        m.spc("corner (0,0): ux = uy = uz = 0", [ids[0][0]], (1, 1, 1, 0, 0, 0))
-        m.spc("corner (L,0): uy = uz = 0", [ids[nx][0]], (0, 1, 1, 0, 0, 0))
-        m.spc("corner (0,b): uz = 0", [ids[0][ny]], (0, 0, 1, 0, 0, 0))
+        edge_pair(m, right, left, 2, side)
+        hold_three_corners(m, ids, nx, ny)
         period = 4.0 * max(length, width) / c_wave
         m.static_ramp(period, ramp_periods, hold_periods)
         corners = [ids[0][0], ids[nx][0], ids[nx][ny], ids[0][ny]]
@@ -1303,13 +1314,8 @@ def laminate_strip(layup, ply_t, ply, drive, length, width, nx, ny, value, elfor
         # supports against rigid motion only (statically determinate): Mx = M / b uniform,
         # My = Mxy = 0, the state CLT's compliances d11, d12, d16 describe
         # +M about y at x = L turns the end so that w_x = -theta_y falls: kx = -w_xx > 0
-        for nid, wk in zip(right, split_edge(right, m.coords)):
-            m.add_load(nid, 6, value * wk)
-        for nid, wk in zip(left, split_edge(left, m.coords)):
-            m.add_load(nid, 6, -value * wk)
-        m.spc("corner (0,0): ux = uy = uz = 0", [ids[0][0]], (1, 1, 1, 0, 0, 0))
-        m.spc("corner (L,0): uy = uz = 0", [ids[nx][0]], (0, 1, 1, 0, 0, 0))
-        m.spc("corner (0,b): uz = 0", [ids[0][ny]], (0, 0, 1, 0, 0, 0))
+        edge_pair(m, right, left, 6, value)
+        hold_three_corners(m, ids, nx, ny)
         ei = min(ply["EA"], ply["EB"]) * width * h ** 3 / 12.0
         period = cantilever_period(1.0, ei, rho_t / h, width * h, length)
         m.static_ramp(period, ramp_periods, hold_periods)
