@@ -116,7 +116,8 @@ endforeach()
 foreach(spec qi_ex|0/45/-45/90s|tension|1 qi_ey|0/45/-45/90s|tension-y|1 qi_gxy|0/45/-45/90s|shear|1
         qi_d11|0/45/-45/90s|cantilever|8 pm30_ex|30/-30s|tension|1 pm30_ey|30/-30s|tension-y|1
         pm30_gxy|30/-30s|shear|1 pm30_d11|30/-30s|cantilever|8 cp_gxy|0/90|shear|1 cp_d11|0/90|cantilever|8
-        qi_d11_free|0/45/-45/90s|moment|8 pm30_d11_free|30/-30s|moment|8 cp_d11_free|0/90|moment|8)
+        qi_d11_free|0/45/-45/90s|moment|8 pm30_d11_free|30/-30s|moment|8 cp_d11_free|0/90|moment|8
+        cp_ex_free|0/90|tension-free|8 cp_ey_free|0/90|tension-y-free|8)
   string(REPLACE "|" ";" _f "${spec}")
   list(GET _f 0 _name)
   list(GET _f 1 _layup)

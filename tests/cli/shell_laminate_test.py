@@ -2,7 +2,8 @@
 """Laminate strips of *MAT_054 plies (tools/shell_deck laminate-strip) against tools/clt.
 
 Usage: shell_laminate_test.py PONTOON REPO LAYUP DRIVE [TOL] [SPLIT]
-  DRIVE tension (Ex), tension-y (Ey: the layup turned by 90 degrees), shear (Gxy),
+  DRIVE tension (Ex), tension-y (Ey: the layup turned by 90 degrees), tension-free and
+  tension-y-free (the same with the strip free to curl: an unsymmetric laminate), shear (Gxy),
   cantilever (d11, the flexural compliance of a free-edge strip, from the tip deflection of a
   clamped strip) or moment (d11 of a free strip under end moments, where CLT's assumption
   My = Mxy = 0 holds everywhere; d12 and d16 checked too). TOL defaults to 0.02.
@@ -48,13 +49,13 @@ def main():
     exe, repo, layup, drive = sys.argv[1:5]
     tol = float(sys.argv[5]) if len(sys.argv) > 5 else 0.02
     split = int(sys.argv[6]) if len(sys.argv) > 6 else 1
-    along_y = drive == "tension-y"
+    along_y = drive in ("tension-y", "tension-y-free")
     if along_y:
         # Ey: the same laminate with every ply turned by 90 degrees, pulled along x
         sym = layup.endswith("s")
         angles = [float(a) for a in layup.rstrip("s").split("/")]
         layup = "/".join("%g" % (a + 90.0 if a <= 0 else a - 90.0) for a in angles) + ("s" if sym else "")
-        drive = "tension"
+        drive = "tension-free" if drive.endswith("-free") else "tension"
     ply_t = 0.324e-3
     if split > 1:
         sym = layup.endswith("s")
@@ -70,6 +71,15 @@ def main():
             return json.loads(subprocess.run([sys.executable, os.path.join(repo, "tools", "clt"), "--deck", deck, "--part",
                                               "1", "--json"], check=True, capture_output=True, text=True).stdout)
         clt = write()
+        hp = json.load(open(deck + ".json", encoding="utf-8"))["parameters"]["laminate_thickness"]
+        if drive == "tension-free" and abs(clt["ABD_inverse"][3][0]) > 1e-6 * hp * abs(clt["ABD_inverse"][3][3]):
+            # an unsymmetric laminate curls under tension: keep the CLT curl's tip deflection at
+            # 1 % of the thickness (linear theory; at the default load it is several thicknesses
+            # and the tension straightens the strip)
+            p = json.load(open(deck + ".json", encoding="utf-8"))["parameters"]
+            k_per_n = abs(clt["ABD_inverse"][3][0])
+            nx_load = 0.01 * p["laminate_thickness"] * 2 / (p["length"] ** 2 * k_per_n)
+            clt = write("--value", "%.6g" % (nx_load * p["width"]))
         if drive == "moment":
             # small curvature (end rotation 0.1 % from the CLT compliance)
             p = json.load(open(deck + ".json", encoding="utf-8"))["parameters"]

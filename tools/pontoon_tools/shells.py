@@ -1250,12 +1250,24 @@ def laminate_strip(layup, ply_t, ply, drive, length, width, nx, ny, value, elfor
                                                         ("EA", "EB", "GAB", "PRBA", "RO")},
               "ply_source": ply.get("source")}
     m.parameters = common
-    if drive == "tension":
-        m.spc("end x = 0: ux = 0, uz = 0", left, (1, 0, 1, 0, 0, 0))
-        m.spc("corner (0,0): uy = 0", [ids[0][0]], (0, 1, 0, 0, 0, 0))
+    if drive in ("tension", "tension-free"):
+        if drive == "tension":
+            m.spc("end x = 0: ux = 0, uz = 0", left, (1, 0, 1, 0, 0, 0))
+            m.spc("corner (0,0): uy = 0", [ids[0][0]], (0, 1, 0, 0, 0, 0))
+        else:
+            # free to bend and curl (an unsymmetric laminate's B couples tension to curvature):
+            # x = 0 held along x only, w held at three corners (rigid motion)
+            m.spc("end x = 0: ux = 0", left, (1, 0, 0, 0, 0, 0))
+            m.spc("corner (0,0): uy = uz = 0", [ids[0][0]], (0, 1, 1, 0, 0, 0))
+            m.spc("corners (0,b), (L,0): uz = 0", [ids[0][ny], ids[nx][0]], (0, 0, 1, 0, 0, 0))
         for nid, wk in zip(right, split_edge(right, m.coords)):
             m.add_load(nid, 1, value * wk)
         period = 4.0 * length / c_wave
+        if drive == "tension-free":
+            # the curl is a bending motion: ramp over the strip's bending period (the clamped-free
+            # estimate, the longer one), not the axial one
+            ei = min(ply["EA"], ply["EB"]) * width * h ** 3 / 12.0
+            period = max(period, cantilever_period(1.0, ei, rho_t / h, width * h, length))
         m.static_ramp(period, ramp_periods, hold_periods)
         m.history = right + [ids[nx // 2][0], ids[nx // 2][ny]]
         m.references.append(reference(
