@@ -489,15 +489,16 @@ template <bool STIFF, bool WARP, bool EDGE>
     const Real mnode = L.mass[l] / 4;
     const Real inode = mnode * L.area0[l] / 8;
     const Real ms[5] = {mnode, mnode, mnode, inode, inode};
+    const Real qc[5] = {p.qm, p.qm, p.qw, p.qb, p.qb};
     Real work = 0, qh[5];
 #pragma GCC unroll 5
     for (int i = 0; i < 5; ++i) {
       const Real old = L.qhg[i][l];
       if constexpr (STIFF) {
-        qh[i] = old + p.qm * kk[i] * q[i] * dt;
+        qh[i] = old + qc[i] * kk[i] * q[i] * dt;
         work += 0.5 * (old + qh[i]) * q[i] * dt;
       } else {
-        qh[i] = p.qm * std::sqrt(kk[i] * ms[i]) * q[i];
+        qh[i] = qc[i] * std::sqrt(kk[i] * ms[i]) * q[i];
         work += qh[i] * q[i] * dt;
       }
     }

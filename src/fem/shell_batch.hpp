@@ -40,7 +40,8 @@ struct ShellBatchParams {
   int np = 2;           ///< 1..kShellBatchMaxNip
   ShellBatchPoint pt[kShellBatchMaxNip];
   bool hg_stiffness = false;  ///< IHQ 4/5
-  Real qm = 0.1, e_mean = 0, g_mean = 0, kappa = 1;
+  Real qm = 0.1, qb = 0.1, qw = 0.1;  ///< *HOURGLASS QM, QB, QW (shell_hourglass)
+  Real e_mean = 0, g_mean = 0, kappa = 1;
   Real drilling = 0.1;  ///< kd = drilling G t A / 4
   Real wave_modulus = 0, rho_mean = 0, marea = 0;
   /// ELFORM 10 / BWC = 1 groups. warping: lanes where shell_warp() is active at the mid-step or

@@ -271,10 +271,12 @@ void build_shell_groups(const model::Model& m, std::vector<ShellGroup>& groups, 
     const model::Hourglass& hg = part.hourglass >= 0 ? m.hourglass[part.hourglass] : m.hourglass_default;
     g.ihq = hg.ihq == 0 ? 1 : hg.ihq;
     g.qm = hg.qm;
-    if (g.gauss == 1 && (g.ihq < 1 || g.ihq > 5)) {
+    g.qb = hg.qb;
+    g.qw = hg.qw;
+    if (g.gauss == 1 && (g.ihq < 1 || g.ihq > 6)) {
       // ELFORM 16 has no hourglass modes and no hourglass control: IHQ 8 is its warping
       // stiffness (the full projection, shell_fi.hpp), other IHQ values act as nothing, as in LS-DYNA
-      errors.push_back(fmt::format("part {}: hourglass IHQ {} is not simulated for shells (1-5 are)", part.id, g.ihq));
+      errors.push_back(fmt::format("part {}: hourglass IHQ {} is not simulated for shells (1-6 are)", part.id, g.ihq));
       continue;
     }
     g.first = static_cast<Index>(es.size());

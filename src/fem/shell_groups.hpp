@@ -53,7 +53,7 @@ struct ShellGroup {
   bool pfl_all_inplane = false;
   Real e_mean = 0, g_mean = 0;  ///< thickness-weighted moduli (hourglass control)
   int ihq = 1;
-  Real qm = 0.1;
+  Real qm = 0.1, qb = 0.1, qw = 0.1;  ///< *HOURGLASS QM, QB (bending modes), QW (the w mode)
   Index first = 0, count = 0;  ///< elements [first, first + count) of the stage arrays
 };
 

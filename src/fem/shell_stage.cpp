@@ -1041,6 +1041,8 @@ class ShellStage final : public state::Stage {
         ke::ShellHourglassParams hp;
         hp.ihq = g.ihq;
         hp.qm = g.qm;
+        hp.qb = g.qb;
+        hp.qw = g.qw;
         hp.e = g.e_mean;
         hp.g = g.g_mean;
         hp.kappa = g.kappa;
@@ -1050,8 +1052,10 @@ class ShellStage final : public state::Stage {
         S.hourglass_energy[le] += wc.active ? ke::shell_hourglass_warped(gc, wc, hp, vl, wl, dtp, S.q_hg[le], fl, ml)
                                              : ke::shell_hourglass(gc, hp, vl, wl, dtp, S.q_hg[le], fl, ml);
       }
+      // IHQ 6 holds the in-plane hourglass modes by their bending stiffness: the drilling term
+      // then leaves linear drilling rates free, as ELFORM 16's (docs/shells.md, "Drilling rotation")
       const Real kd = kShellDrillingFactor * g.g_mean * t * gc.area / 4;
-      S.internal_energy[le] += ke::shell_drilling(gc, kd, vl, wl, dtp, S.q_drill[le], fl, ml);
+      S.internal_energy[le] += ke::shell_drilling(gc, kd, vl, wl, dtp, S.q_drill[le], fl, ml, g.ihq == 6);
     }
     finish_element(S, le, e, g, X, gc, rs, fl, ml, t, tri, isdo, tss, fe, st);
   }
@@ -1121,6 +1125,7 @@ class ShellStage final : public state::Stage {
       const int np = static_cast<int>(g.points.size());
       if (np < 1 || np > kShellBatchMaxNip) continue;
       if (g.gauss > 1) continue;  // ELFORM 16: the scalar path
+      if (g.ihq == 6) continue;   // the assumed-strain hourglass stiffness: the scalar path
       if (m_.shell_control.istupd > 0 || m_.timestep.isdo == 1) continue;
       bool elastic = true, composite = true;
       for (const auto& pt : g.points) {
@@ -1161,6 +1166,8 @@ class ShellStage final : public state::Stage {
       p.offset = g.offset;
       p.hg_stiffness = g.ihq == 4 || g.ihq == 5;
       p.qm = g.qm;
+      p.qb = g.qb;
+      p.qw = g.qw;
       p.e_mean = g.e_mean;
       p.g_mean = g.g_mean;
       p.kappa = g.kappa;

@@ -187,7 +187,29 @@ if(TARGET pontoon)
   pontoon_shell_benchmark(shell_plate_pressure_16_clamped 0.01 DECK plate -n 16 --pressure --clamped ${lin})
   # Known gaps: the straight cantilever under in-plane tip shear (one element across; ELFORM 2
   # and 10 held by the drilling term; docs/validation.md): ELFORM 2 -64.9 %, ELFORM 10 -64.9 %,
-  # ELFORM 16 -9.6 %.
+  # ELFORM 16 -9.6 %. With IHQ 6, QM 1 (the assumed-strain hourglass stiffness), measured:
+  # ELFORM 2 and 10 -0.73 %; on the 45 deg meshes -91.3 % (parallelogram) and -92.5 %
+  # (trapezoidal), known gaps.
+  set(as6 --hourglass 6,1)
+  pontoon_shell_benchmark(shell_mh_cantilever_inplane_ihq6 0.03 DRIVER --assumed-strain --identical
+                          DECK cantilever --load inplane ${as6} ${lin})
+  pontoon_shell_benchmark(shell_bwc_cantilever_inplane_ihq6 0.03 DRIVER --assumed-strain
+                          DECK cantilever --load inplane ${bwc} ${as6} ${lin})
+  pontoon_shell_benchmark(shell_bwc_cantilever_parallelogram_inplane_ihq6 0.03 GAP DRIVER --assumed-strain
+                          DECK cantilever --load inplane --skew 45 ${bwc} ${as6} ${lin})
+  pontoon_shell_benchmark(shell_bwc_cantilever_trapezoidal_inplane_ihq6 0.03 GAP DRIVER --assumed-strain
+                          DECK cantilever --load inplane --skew 45 --pattern trapezoidal ${bwc} ${as6} ${lin})
+  # ELFORM 10 with IHQ 6, QM 1 on the out-of-plane benchmarks, measured: cantilever shear
+  # -1.93 %, trapezoidal -2.39 %, parallelogram -1.85 %; twisted beam 12 x 2 in-plane -0.48 %,
+  # out-of-plane -1.42 % (IHQ 1: +3.20 %); Scordelis-Lo 16 x 16 -0.25 %.
+  pontoon_shell_benchmark(shell_bwc_cantilever_trapezoidal_shear_ihq6 0.03 DRIVER --assumed-strain
+                          DECK cantilever --load shear --skew 45 --pattern trapezoidal ${bwc} ${as6} ${lin})
+  pontoon_shell_benchmark(shell_bwc_twisted_beam_inplane_ihq6 0.03 DRIVER --assumed-strain
+                          DECK twisted-beam --load in-plane ${bwc} ${as6} ${lin})
+  pontoon_shell_benchmark(shell_bwc_twisted_beam_outofplane_ihq6 0.03 DRIVER --assumed-strain
+                          DECK twisted-beam --load out-of-plane ${bwc} ${as6} ${lin})
+  pontoon_shell_benchmark(shell_bwc_scordelis_lo_16_ihq6 0.03 DRIVER --assumed-strain
+                          DECK scordelis-lo -n 16 ${bwc} ${as6} ${lin})
   pontoon_shell_benchmark(shell_mh_cantilever_inplane 0.03 GAP DECK cantilever --load inplane ${lin})
   pontoon_shell_benchmark(shell_bwc_cantilever_inplane 0.03 GAP DECK cantilever --load inplane ${bwc} ${lin})
   pontoon_shell_benchmark(shell_fi_cantilever_inplane 0.03 GAP DECK cantilever --load inplane ${fi} ${lin})

@@ -7,6 +7,9 @@ usage: check_shell.py PONTOON RUN_DIR [options] -- SHELL_DECK_ARGS...
   --ref I            compare only references[I] of the sidecar (repeatable; default all)
   --energy REL       |energy ratio - 1| bound over the run (default 0.01)
   --hourglass REL    bound on hourglass / largest internal energy (default 0.05)
+  --assumed-strain   the deck's shells use IHQ 6: their membrane and rotation hourglass energy
+                     is the bending energy of the element's linear strain field (docs/shells.md,
+                     "Hourglass control"), so the share is printed and not bounded
   --threads N        OMP threads of the run (default 1)
   --identical        also run with 2 threads and require identical nodout and glstat files
 
@@ -100,6 +103,7 @@ def main():
     ap.add_argument("--ref", type=int, action="append")
     ap.add_argument("--energy", type=float, default=0.01)
     ap.add_argument("--hourglass", type=float, default=0.05)
+    ap.add_argument("--assumed-strain", action="store_true")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--identical", action="store_true")
     a = ap.parse_args(sys.argv[1:cut])
@@ -147,10 +151,14 @@ def main():
     ie = max(b.get("internal energy", 0.0) for b in gl)
     hg = gl[-1].get("hourglass energy", 0.0)
     frac = hg / ie if ie > 0.0 else float("inf")
-    good = frac <= a.hourglass
-    ok = ok and good
-    print("check_shell: hourglass energy at the end / largest internal energy %.3g %% (bound %.1f %%) %s" % (
-        100.0 * frac, 100.0 * a.hourglass, "ok" if good else "FAIL"))
+    if a.assumed_strain:
+        print("check_shell: hourglass energy at the end / largest internal energy %.3g %% "
+              "(IHQ 6: the bending energy of the elements' linear strain field, not bounded)" % (100.0 * frac))
+    else:
+        good = frac <= a.hourglass
+        ok = ok and good
+        print("check_shell: hourglass energy at the end / largest internal energy %.3g %% (bound %.1f %%) %s" % (
+            100.0 * frac, 100.0 * a.hourglass, "ok" if good else "FAIL"))
 
     if a.identical:
         out2 = os.path.join(a.run_dir, "out_2threads")

@@ -139,11 +139,19 @@ inline void shell_internal_force(const ShellGeometry& g, const ShellResultants& 
 /// qB_a = gamma.w_a (bending), generalised stresses Q with nodal forces gamma_I QM_a, gamma_I Q3
 /// and moments gamma_I QB_a. Stiffness coefficients (per unit rate integrated over the step):
 ///   kM = E t A BB / 8,  k3 = kappa G t^3 A BB^2 / 12,  kB = E t^3 A BB / 192,  BB = b.b.
-/// IHQ 1-3 (viscous): Q = QM sqrt(k mnode) q (mnode the nodal mass, I the nodal rotary inertia
-/// for bending); IHQ 4-5 (stiffness): Q += QM k q dt. State q_hg: QMx QMy Q3 QBx QBy.
+/// IHQ 1-3 (viscous): Q = QH sqrt(k mnode) q (mnode the nodal mass, I the nodal rotary inertia
+/// for bending); IHQ 4-5 (stiffness): Q += QH k q dt, QH = QM for the membrane modes, QB for the
+/// bending (rotation) modes, QW for the w (warping) mode. State q_hg: QMx QMy Q3 QBx QBy.
+/// IHQ 6 (assumed-strain stiffness, docs/shells.md "Hourglass control"): the membrane and
+/// rotation modes get the stiffness of the element's linear bending strain field in the frame
+/// of its xi axis (a = sum xi_I x_I / 4, |a| the half length, b = A / (4 |a|) the half height):
+///   kM_xi = E t b / (12 a),  kM_eta = E t a / (12 b)  (rates of the velocity along xi, eta),
+///   kB_eta = E t^3 b / (144 a), kB_xi = E t^3 a / (144 b)  (rotation rates about eta, xi),
+/// times QM (membrane) and QB (rotation), so that QM = 1 makes pure in-plane bending of a
+/// rectangle exact; the w mode keeps k3 of the stiffness form, times QW. Q is kept in the element frame: Q += R^T diag(k) R q dt.
 struct ShellHourglassParams {
   int ihq = 1;
-  Real qm = 0.1;
+  Real qm = 0.1, qb = 0.1, qw = 0.1;  ///< *HOURGLASS QM (membrane), QB (bending), QW (warping: the w mode)
   Real e = 0, g = 0, kappa = 1, t = 0;
   Real mnode = 0, inode = 0;
 };
@@ -174,17 +182,42 @@ inline Real shell_hourglass(const ShellGeometry& g, const ShellHourglassParams& 
   const Real k3 = p.kappa * p.g * t * t * t * A * bb * bb / 12;
   const Real kb = p.e * t * t * t * A * bb / 192;
   const Real k[5] = {km, km, k3, kb, kb};
+  const Real qh[5] = {p.qm, p.qm, p.qw, p.qb, p.qb};
   Real work = 0;
-  if (p.ihq == 4 || p.ihq == 5) {
+  if (p.ihq == 6) {
+    // the xi axis of the element: a = sum xi_I x_I / 4, xi = (-1, 1, 1, -1)
+    const Real ax = 0.25 * (-g.x[0] + g.x[1] + g.x[2] - g.x[3]);
+    const Real ay = 0.25 * (-g.y[0] + g.y[1] + g.y[2] - g.y[3]);
+    const Real la = std::sqrt(ax * ax + ay * ay);
+    const Real c = ax / la, s = ay / la;
+    const Real lb = A / (4 * la);
+    const Real em = p.qm * p.e * t / 12, eb = p.qb * p.e * t * t * t / 144;
+    const Real kx = em * lb / la, ky = em * la / lb;      // membrane: along xi, along eta
+    const Real kbx = eb * la / lb, kby = eb * lb / la;    // rotation about xi, about eta
+    // (c, s) rotates the element frame onto (xi, eta); the pairs (q0, q1) and (q3, q4) alike
+    auto pair = [&](int i, Real k_xi, Real k_eta) {
+      const Real r0 = c * q[i] + s * q[i + 1], r1 = -s * q[i] + c * q[i + 1];
+      const Real d0 = k_xi * r0 * dt, d1 = k_eta * r1 * dt;
+      const Real o0 = q_hg[i], o1 = q_hg[i + 1];
+      q_hg[i] += c * d0 - s * d1;
+      q_hg[i + 1] += s * d0 + c * d1;
+      work += 0.5 * ((o0 + q_hg[i]) * q[i] + (o1 + q_hg[i + 1]) * q[i + 1]) * dt;
+    };
+    pair(0, kx, ky);
+    pair(3, kbx, kby);
+    const Real o = q_hg[2];
+    q_hg[2] += p.qw * k3 * q[2] * dt;
+    work += 0.5 * (o + q_hg[2]) * q[2] * dt;
+  } else if (p.ihq == 4 || p.ihq == 5) {
     for (int i = 0; i < 5; ++i) {
       const Real old = q_hg[i];
-      q_hg[i] += p.qm * k[i] * q[i] * dt;
+      q_hg[i] += qh[i] * k[i] * q[i] * dt;
       work += 0.5 * (old + q_hg[i]) * q[i] * dt;
     }
   } else {
     const Real mass[5] = {p.mnode, p.mnode, p.mnode, p.inode, p.inode};
     for (int i = 0; i < 5; ++i) {
-      q_hg[i] = p.qm * std::sqrt(k[i] * mass[i]) * q[i];
+      q_hg[i] = qh[i] * std::sqrt(k[i] * mass[i]) * q[i];
       work += q_hg[i] * q[i] * dt;
     }
   }

@@ -1219,6 +1219,84 @@ TEST(ShellKernel, HourglassIgnoresConstantCurvatureKirchhoffStates) {
   }
 }
 
+// IHQ 6: the assumed-strain stiffness of the membrane and rotation hourglass modes. Pure
+// in-plane bending of a rectangle (u_x = -k x y, fibres along x; u_y = -k x y, fibres along y)
+// and its plate analogue (a rotation field theta_y = -k x y) store the exact bending energy
+// E t k^2 (4/3) a b^3 (E t^3 / 12 for the rotations) at QM = 1; on a distorted element a linear
+// velocity field has no hourglass force, and the forces are the work conjugates of the rates.
+TEST(ShellKernel, AssumedStrainHourglassBendsARectangleExactly) {
+  const Real a = 0.5, b = 0.1, t = 0.01, E = 2e11, k = 0.37, dt = 1e-3;
+  const std::array<Vec3, 4> X = {Vec3(-a, -b, 0), Vec3(a, -b, 0), Vec3(a, b, 0), Vec3(-a, b, 0)};
+  const auto g = ke::shell_geometry(X);
+  ASSERT_TRUE(g.valid);
+  ke::ShellHourglassParams p;
+  p.ihq = 6;
+  p.qm = p.qb = p.qw = 1;
+  p.e = E;
+  p.g = E / 2.6;
+  p.kappa = 5.0 / 6;
+  p.t = t;
+  struct Case { int comp; bool rotation; Real exact; };
+  // u along x varying with y: fibres along x of half height b; u along y varying with x: fibres along y
+  const Case cases[4] = {{0, false, E * t * (4.0 / 3) * a * b * b * b}, {1, false, E * t * (4.0 / 3) * b * a * a * a},
+                         {1, true, E * t * t * t / 12 * (4.0 / 3) * a * b * b * b},
+                         {0, true, E * t * t * t / 12 * (4.0 / 3) * b * a * a * a}};
+  for (const Case& c : cases) {
+    std::array<Vec3, 4> v, w, f, m;
+    for (auto* z : {&v, &w, &f, &m})
+      for (Vec3& e : *z) e.setZero();
+    for (int i = 0; i < 4; ++i) {
+      const Real u = -k * g.x[i] * g.y[i];
+      (c.rotation ? w : v)[i][c.comp] = u / dt;  // the displacement u in one step
+    }
+    std::array<Real, 5> q{};
+    const Real work = ke::shell_hourglass(g, p, v, w, dt, q, f, m);
+    EXPECT_NEAR(work, 0.5 * k * k * c.exact, 1e-12 * k * k * c.exact) << c.comp << " " << c.rotation;
+  }
+  Mat3 rot;
+  const auto Xd = distorted_quad(rot);
+  const auto gd = ke::shell_geometry(Xd);
+  ASSERT_TRUE(gd.valid);
+  std::array<Vec3, 4> v, w, f, m;
+  for (int i = 0; i < 4; ++i) {  // linear in-plane and rotation fields: no hourglass force
+    f[i].setZero();
+    m[i].setZero();
+    v[i] = Vec3(0.3 * gd.x[i] - 0.2 * gd.y[i] + 0.1, 0.7 * gd.x[i] - 0.4 * gd.y[i], 0);
+    w[i] = Vec3(0.5 * gd.x[i] + 0.25 * gd.y[i], -0.6 * gd.x[i] + 0.1 * gd.y[i], 0);
+  }
+  std::array<Real, 5> q{};
+  ke::shell_hourglass(gd, p, v, w, dt, q, f, m);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(f[i].norm(), 0, 1e-9 * E * t) << i;
+    EXPECT_NEAR(m[i].norm(), 0, 1e-9 * E * t) << i;
+  }
+  for (int i = 0; i < 4; ++i) {  // an arbitrary state: conjugate forces, symmetric stiffness
+    v[i] = Vec3(0.1 * i - 0.2, 0.3 - 0.05 * i * i, 0.2 * i);
+    w[i] = Vec3(0.4 - 0.3 * i, 0.1 * i * i, 0.5);
+    f[i].setZero();
+    m[i].setZero();
+  }
+  q = {};
+  const Real work = ke::shell_hourglass(gd, p, v, w, dt, q, f, m);
+  Real power = 0;
+  for (int i = 0; i < 4; ++i) power += f[i].dot(v[i]) + m[i].dot(w[i]);
+  EXPECT_GT(work, 0);
+  EXPECT_NEAR(0.5 * power * dt, work, 1e-12 * work);
+  // QB scales the rotation modes and QW the w mode, in every form (IHQ 1 and 6 here)
+  for (int ihq : {1, 6}) {
+    p.ihq = ihq;
+    p.mnode = 1;  // the viscous form's nodal mass and rotary inertia
+    p.inode = 1e-3;
+    p.qb = 0;
+    p.qw = 0;
+    q = {};
+    ke::shell_hourglass(gd, p, v, w, dt, q, f, m);
+    EXPECT_NE(q[0], 0) << ihq;
+    EXPECT_NE(q[1], 0) << ihq;
+    for (int i = 2; i < 5; ++i) EXPECT_EQ(q[i], 0) << ihq << " " << i;
+  }
+}
+
 TEST(ShellKernel, ConstantResultantsCancelAtAnInteriorNode) {
   // 2 x 2 distorted patch in the plane: the nodal forces and moments of uniform N, M cancel at
   // the interior node to round-off, and every element is in equilibrium.

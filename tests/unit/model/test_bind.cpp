@@ -175,6 +175,8 @@ block
   EXPECT_DOUBLE_EQ(m.hourglass[0].qm, 0.1);  // QM 0 -> 0.1
   EXPECT_DOUBLE_EQ(m.hourglass[0].q1, 1.5);
   EXPECT_DOUBLE_EQ(m.hourglass[0].q2, 0.06);
+  EXPECT_DOUBLE_EQ(m.hourglass[0].qb, 0.1);  // QB, QW blank -> QM (LS-DYNA)
+  EXPECT_DOUBLE_EQ(m.hourglass[0].qw, 0.1);
   EXPECT_EQ(m.parts[0].hourglass, 0);
   EXPECT_EQ(m.hourglass_default.ihq, 1);
   EXPECT_DOUBLE_EQ(m.hourglass_default.qm, 0.1);
@@ -200,6 +202,28 @@ block
   EXPECT_DOUBLE_EQ(c.eval(100.0), 10.0);// constant after the last point
   EXPECT_TRUE(m.physics.solids);
   EXPECT_FALSE(m.physics.sph);
+}
+
+// *HOURGLASS QB and QW (the shells' bending and warping coefficients) default to QM, given
+// or defaulted, and are kept when given.
+TEST(ModelBind, HourglassShellCoefficientsDefaultToQm) {
+  auto b = build(std::string(kTermination) + R"(*HOURGLASS
+1,6,1.0
+*HOURGLASS
+2,4,0.0
+*HOURGLASS
+3,4,0.05,,,,0.2,0.3
+)");
+  ASSERT_FALSE(b.diag.has_errors()) << b.messages();
+  const auto& h = b.m.hourglass;
+  ASSERT_EQ(h.size(), 3u);
+  EXPECT_DOUBLE_EQ(h[0].qb, 1.0);
+  EXPECT_DOUBLE_EQ(h[0].qw, 1.0);
+  EXPECT_DOUBLE_EQ(h[1].qb, 0.1);
+  EXPECT_DOUBLE_EQ(h[1].qw, 0.1);
+  EXPECT_DOUBLE_EQ(h[2].qm, 0.05);
+  EXPECT_DOUBLE_EQ(h[2].qb, 0.2);
+  EXPECT_DOUBLE_EQ(h[2].qw, 0.3);
 }
 
 TEST(ModelBind, ShellsRigidMotionSpc) {
