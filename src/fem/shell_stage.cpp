@@ -114,6 +114,7 @@ class ShellStage final : public state::Stage {
     // that only one chunk touches are summed in place (node_sum_), those on nodes shared by
     // chunks go through shared_buf_; gather() adds both to the nodes.
     const std::int64_t nc = static_cast<std::int64_t>(chunk_begin_.size()) - 1;
+    for (auto& bp : batch_) bp.dt = dtp;  // the kernel's step, set here: run_batch reads batch_ in place
 #pragma omp parallel for schedule(dynamic, 1) if (parallel && nc > 1)
     for (std::int64_t c = 0; c < nc; ++c) {
       std::size_t cursor = chunk_shared_first_[c];
@@ -1090,23 +1091,29 @@ class ShellStage final : public state::Stage {
     for (Index e0 = br.e0; e0 < br.e1; e0 += kShellLanes) {
       const Index e1 = std::min<Index>(e0 + kShellLanes, br.e1);
       const std::size_t bi = block_batch_[b] + static_cast<std::size_t>((e0 - br.e0) / kShellLanes);
-      if (batched && run_batch(br.group, bi, dtp, e0, e1, tss, cursor, st)) continue;
-      ShellElementState& T = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-      load_batch(bi, T);
-      for (Index e = e0; e < e1; ++e) {
-        std::array<Real, 24> fe{};
-        scalar_element(T, e - e0, e, g, dtp, pc, istupd, isdo, tss, fe, st);
-        emit_forces(e, fe.data(), 1, cursor);
+      if (bi + 2 < lane_off_.size()) {  // the next batch's lane block, while this one computes
+        const char* nxt = reinterpret_cast<const char*>(lane_state_.data() + lane_off_[bi + 1]);
+        const std::size_t bytes = sizeof(Real) * (lane_off_[bi + 2] - lane_off_[bi + 1]);
+        for (std::size_t o = 0; o < bytes; o += 64) __builtin_prefetch(nxt + o);
       }
-      store_batch(bi, T);
-    }
-    for (Index e = br.e0; e < br.e1; ++e) {
-      if (es_.eroded[e]) continue;
-      const std::size_t bi = block_batch_[b] + static_cast<std::size_t>((e - br.e0) / kShellLanes);
+      if (!(batched && run_batch(br.group, bi, e0, e1, tss, cursor, st))) {
+        ShellElementState& T = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+        load_batch(bi, T);
+        for (Index e = e0; e < e1; ++e) {
+          std::array<Real, 24> fe{};
+          scalar_element(T, e - e0, e, g, dtp, pc, istupd, isdo, tss, fe, st);
+          emit_forces(e, fe.data(), 1, cursor);
+        }
+        store_batch(bi, T);
+      }
+      // the energies in element order, as they stand after the cycle
       const Real* m = lane_state_.data() + lane_off_[bi];
-      const int l = static_cast<int>((e - br.e0) % kShellLanes);
-      st.internal += m[kLaneRowIe * kShellLanes + l];
-      st.hourglass += m[kLaneRowHe * kShellLanes + l];
+      for (Index e = e0; e < e1; ++e) {
+        if (es_.eroded[e]) continue;
+        const int l = static_cast<int>(e - e0);
+        st.internal += m[kLaneRowIe * kShellLanes + l];
+        st.hourglass += m[kLaneRowHe * kShellLanes + l];
+      }
     }
     stats_[b] = st;
   }
@@ -1463,11 +1470,10 @@ class ShellStage final : public state::Stage {
   /// changed, where the batch has a triangle or a deleted element or a lane is degenerate,
   /// inverted or folded: the scalar path then takes these elements (and reports them). True: the
   /// batch's new state is in its lane block, its forces emitted (emit_forces).
-  bool run_batch(std::size_t gi, std::size_t bi, Real dtp, Index e0, Index e1, Real tss, std::size_t& cursor,
+  bool run_batch(std::size_t gi, std::size_t bi, Index e0, Index e1, Real tss, std::size_t& cursor,
                  BlockStats& st) {
     const ShellGroup& g = groups_[gi];
-    ShellBatchParams p = batch_[gi];
-    p.dt = dtp;
+    const ShellBatchParams& p = batch_[gi];  // p.dt = dtp (run())
     const int n = static_cast<int>(e1 - e0);
     for (Index e = e0; e < e1; ++e)
       if (es_.triangle[e] || es_.eroded[e] || warp_acted_[e]) return false;
