@@ -372,6 +372,7 @@ int cmd_run(int argc, char** argv) {
 #endif
   model::Model model;
   if (!diag.has_errors()) model = model::build_model(deck, diag);
+  deck = keyword::Deck{};  // the model holds what the run needs: the parsed records go before set-up
   if (!diag.has_errors()) report_unsimulated(model, diag);
   // the stages' own set-up refusals come at cycle 0 (pontoon check reports them beforehand)
   if (!diag.has_errors()) report_setup_refusals(model, diag, !args.restart.empty(), false);
