@@ -1050,7 +1050,10 @@ class ShellStage final : public state::Stage {
         hp.t = t;
         hp.mnode = S.mass[le] / 4;
         hp.inode = hp.mnode * S.area0[le] / 8;
-        S.hourglass_energy[le] += wc.active ? ke::shell_hourglass_warped(gc, wc, hp, vl, wl, dtp, S.q_hg[le], fl, ml)
+        // IHQ 6's stiffness takes the membrane modes on the mean plane also without ELFORM 10's
+        // warping correction: a rigid rotation of a warped element must not load it
+        const ke::ShellWarp wh = g.warping || g.ihq != 6 ? wc : ke::shell_warp(gc, X, tri);
+        S.hourglass_energy[le] += wh.active ? ke::shell_hourglass_warped(gc, wh, hp, vl, wl, dtp, S.q_hg[le], fl, ml)
                                              : ke::shell_hourglass(gc, hp, vl, wl, dtp, S.q_hg[le], fl, ml);
       }
       // IHQ 6 holds the in-plane hourglass modes by their bending stiffness: the drilling term

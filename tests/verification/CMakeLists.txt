@@ -210,6 +210,16 @@ if(TARGET pontoon)
                           DECK twisted-beam --load out-of-plane ${bwc} ${as6} ${lin})
   pontoon_shell_benchmark(shell_bwc_scordelis_lo_16_ihq6 0.03 DRIVER --assumed-strain
                           DECK scordelis-lo -n 16 ${bwc} ${as6} ${lin})
+  # ELFORM 2 with IHQ 6 (its membrane hourglass rates on the mean plane of a warped element),
+  # measured: twisted beam 12 x 2 in-plane -0.49 %, out-of-plane -1.37 % (IHQ 1: +3.24 %); the
+  # vibrating plate -0.75 %, its hourglass energy 0.008 % of the internal. The trapezoidal and
+  # parallelogram meshes lock under tip shear (-85.3 %, -35.0 %), as with IHQ 4.
+  pontoon_shell_benchmark(shell_mh_twisted_beam_inplane_ihq6 0.03 DRIVER --assumed-strain
+                          DECK twisted-beam --load in-plane ${as6} ${lin})
+  pontoon_shell_benchmark(shell_mh_twisted_beam_outofplane_ihq6 0.03 DRIVER --assumed-strain
+                          DECK twisted-beam --load out-of-plane ${as6} ${lin})
+  pontoon_shell_benchmark(shell_plate_frequency_16_ihq6 0.02 DRIVER --assumed-strain --identical
+                          DECK plate -n 16 ${as6})
   pontoon_shell_benchmark(shell_mh_cantilever_inplane 0.03 GAP DECK cantilever --load inplane ${lin})
   pontoon_shell_benchmark(shell_bwc_cantilever_inplane 0.03 GAP DECK cantilever --load inplane ${bwc} ${lin})
   pontoon_shell_benchmark(shell_fi_cantilever_inplane 0.03 GAP DECK cantilever --load inplane ${fi} ${lin})
