@@ -1056,10 +1056,11 @@ class ShellStage final : public state::Stage {
         S.hourglass_energy[le] += wh.active ? ke::shell_hourglass_warped(gc, wh, hp, vl, wl, dtp, S.q_hg[le], fl, ml)
                                              : ke::shell_hourglass(gc, hp, vl, wl, dtp, S.q_hg[le], fl, ml);
       }
-      // IHQ 6 holds the in-plane hourglass modes by their bending stiffness: the drilling term
-      // then leaves linear drilling rates free, as ELFORM 16's (docs/shells.md, "Drilling rotation")
+      // IHQ 6 holds a quadrilateral's in-plane hourglass modes by their bending stiffness: the
+      // drilling term then leaves linear drilling rates free, as ELFORM 16's (docs/shells.md,
+      // "Drilling rotation"); triangles (no hourglass modes) keep the per-corner tie
       const Real kd = kShellDrillingFactor * g.g_mean * t * gc.area / 4;
-      S.internal_energy[le] += ke::shell_drilling(gc, kd, vl, wl, dtp, S.q_drill[le], fl, ml, g.ihq == 6);
+      S.internal_energy[le] += ke::shell_drilling(gc, kd, vl, wl, dtp, S.q_drill[le], fl, ml, g.ihq == 6 && !tri);
     }
     finish_element(S, le, e, g, X, gc, rs, fl, ml, t, tri, isdo, tss, fe, st);
   }

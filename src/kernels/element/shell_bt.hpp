@@ -148,7 +148,8 @@ inline void shell_internal_force(const ShellGeometry& g, const ShellResultants& 
 ///   kM_xi = E t b / (12 a),  kM_eta = E t a / (12 b)  (rates of the velocity along xi, eta),
 ///   kB_eta = E t^3 b / (144 a), kB_xi = E t^3 a / (144 b)  (rotation rates about eta, xi),
 /// times QM (membrane) and QB (rotation), so that QM = 1 makes pure in-plane bending of a
-/// rectangle exact; the w mode keeps k3 of the stiffness form, times QW. Q is kept in the element frame: Q += R^T diag(k) R q dt.
+/// rectangle exact; the w mode keeps k3 of the stiffness form, times QW. Q is kept in the
+/// element frame: Q += R^T diag(k) R q dt, R the rotation onto (xi, eta).
 struct ShellHourglassParams {
   int ihq = 1;
   Real qm = 0.1, qb = 0.1, qw = 0.1;  ///< *HOURGLASS QM (membrane), QB (bending), QW (warping: the w mode)
