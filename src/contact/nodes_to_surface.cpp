@@ -428,10 +428,12 @@ void NodesToSurfaceStage::run(state::StepContext& ctx) {
       Vec3 dir;
       bool crossed = false;
       if (interior) {
-        // over the segment: signed gap on the remembered side
+        // over the segment: signed gap on the remembered side (not where the plane is within the
+        // reach and the surface itself is not: a strongly warped segment, surface_to_surface.cpp)
         delta = reach - s * pr.sd;
         dir = s * pr.n;
         crossed = s * pr.sd < 0;
+        if (pr.dist > reach && std::abs(pr.sd) < reach) delta = 0;
       } else {
         // beside the segment: rounded edge / corner
         delta = reach - pr.dist;

@@ -354,6 +354,10 @@ void SurfaceToSurfaceStage::run(state::StepContext& ctx) {
           delta = reach - s * pr.sd;
           dir = s * pr.n;
           crossed = s * pr.sd < 0;
+          // the segment's plane (its diagonals' normal) stands for its surface only where the two
+          // agree: a node within the reach of a strongly warped segment's plane (a fold hinge)
+          // but farther than the reach from its surface (the closest point) does not touch
+          if (pr.dist > reach && std::abs(pr.sd) < reach) delta = 0;
         } else {
           delta = reach - pr.dist;
           dir = pr.dist > 1e-14 * (reach + 1e-300) ? Vec3(pr.d / pr.dist) : Vec3(s * pr.n);

@@ -186,6 +186,33 @@ TEST(SurfaceToSurface, StiffnessIsTheSmallerOfNodeAndSegment) {
   EXPECT_GT(st.sliding_energy(), 0);
 }
 
+// A shell folded along its diagonal a-c (a fold hinge): a node below the hinge, 1.5 contact
+// thicknesses from the surface (the closest point on the hinge) but within the reach of the
+// triangles' plane (|sd| = dist / sqrt(3)), does not touch (docs/contact.md, "Structural contact").
+TEST(SurfaceToSurface, NodeBeyondTheReachOfAFoldedSegmentDoesNotTouch) {
+  auto m = base_model(pm::ContactKind::AutomaticSurfaceToSurface, 2e11, 2e11);
+  const Real h = 0.05, reach = kThick, dz = 1.5 * reach;
+  const Index a = add_node(m, Vec3(0, 0, 0)), b = add_node(m, Vec3(h, 0, h)), c = add_node(m, Vec3(h, h, 0)),
+              d = add_node(m, Vec3(0, h, h));
+  m.shells.id.push_back(1);
+  m.shells.part.push_back(0);
+  m.shells.nodes.push_back({a, b, c, d});
+  m.shells.thickness.push_back({0, 0, 0, 0});
+  m.shells.beta.push_back(0);
+  add_grid(m, 1, 1, 1, 0.001, 0.5 * h - 0.0005, 0.5 * h - 0.0005, -dz);  // a 1 mm shell under the hinge
+  auto sc = make_scene(std::move(m), 1e-3);
+  const auto& st = *sc->stage;
+  step(*sc, 1e-9);
+  EXPECT_EQ(st.stats().in_contact, 0u);
+  for (const auto& f : sc->s.nodes.f) EXPECT_EQ(f.norm(), 0);
+  EXPECT_EQ(st.sliding_energy(), 0);
+  // moved to 0.9 of the reach below the hinge it touches, pushed away from it (down)
+  for (Index i = 4; i < 8; ++i) sc->s.nodes.x[i][2] = -0.9 * reach;
+  step(*sc, 1e-9);
+  EXPECT_GT(st.stats().in_contact, 0u);
+  for (Index i = 4; i < 8; ++i) EXPECT_LT(sc->s.nodes.f[i][2], 0) << i;
+}
+
 TEST(SurfaceToSurface, BitIdenticalForOneAndTwoThreads) {
   // two 12 x 12 plates meeting with friction, every loop on its parallel path
   pc::SurfaceToSurfaceStage::set_parallel_min(0);
