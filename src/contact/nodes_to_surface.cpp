@@ -421,24 +421,24 @@ void NodesToSurfaceStage::run(state::StepContext& ctx) {
         }
       }
       const bool interior = pr.edges == 0;
-      // Outside the segment's footprint the particle may change sides (around an edge).
-      if ((!interior && pr.sd != 0) || I.side[q] == 0) I.side[q] = side_of(pr.sd);
-      const Real s = I.side[q];
+      // the remembered side: taken afresh around an edge and out of reach (shell_keep_side)
+      shell_keep_side(pr, interior, reach, I.side[q]);
+      const Real s = shell_side_sign(I.side[q]);
       Real delta;
       Vec3 dir;
       bool crossed = false;
       if (interior) {
-        // over the segment: signed gap on the remembered side (not where the plane is within the
-        // reach and the surface itself is not: a strongly warped segment, surface_to_surface.cpp)
-        delta = reach - s * pr.sd;
-        dir = s * pr.n;
+        // over the segment: the gap on the remembered side (shell_interior_gap)
         crossed = s * pr.sd < 0;
-        if (pr.dist > reach && std::abs(pr.sd) < reach) delta = 0;
+        const ShellGap sgap = shell_interior_gap(pr, s, reach);
+        delta = sgap.delta;
+        dir = sgap.dir;
       } else {
         // beside the segment: rounded edge / corner
         delta = reach - pr.dist;
         dir = pr.dist > 1e-14 * (reach + 1e-300) ? Vec3(pr.d / pr.dist) : Vec3(s * pr.n);
       }
+      shell_mark_side(I.side[q], delta);
       if (delta <= 0) continue;
       const bool better = pr.dist < best_dist || (pr.dist == best_dist && interior && !best_interior);
       if (best < 0 || better) {

@@ -4,6 +4,7 @@
 /// or segment sets, with their SOFT = 0 penalty stiffness, contact offset and free edges.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -64,6 +65,56 @@ inline std::int8_t side_of(Real sd) { return sd < 0 ? std::int8_t(-1) : std::int
 /// Closest point of `p` on segment `s` with nodal coordinates `x` (quads: the nearer of the two
 /// triangles). `two_d`: p is lifted to the segment's mid-z first (extruded 2-D shells).
 Probe probe(const Segment& s, const std::vector<Vec3>& x, Vec3 p, bool two_d);
+
+/// Whether the closest point of a probe over a shell segment lies on the quad's diagonal of a
+/// folded segment (a fold hinge) rather than inside a triangle: p - q is off the triangle's
+/// normal by more than round-off.
+inline bool shell_on_fold(const Probe& pr, Real reach) {
+  return pr.dist > std::abs(pr.sd) * (1 + 1e-9) + 1e-12 * reach;
+}
+
+/// The side of a node that a two-sided shell segment remembers, so that a node carried past
+/// the mid-surface is pushed back: +1 / -1 of the segment normal, +2 / -2 when the pair was
+/// within the reach at the last probe (shell_mark_side), 0 unknown. Taken afresh where the node
+/// is free to be on either side: beside the segment (around an edge), when the pair is new, and
+/// farther than the reach from the surface unless the pair touched at the last probe (a node
+/// that did not pass through the contact zone has crossed nothing: the triangles of a folding
+/// segment turn about it; at a fold hinge, shell_on_fold, also when it touched).
+inline void shell_keep_side(const Probe& pr, bool interior, Real reach, std::int8_t& side) {
+  const bool touched = side == 2 || side == -2;
+  if ((!interior && pr.sd != 0) || side == 0 || (pr.dist > reach && (!touched || shell_on_fold(pr, reach))))
+    side = side_of(pr.sd);
+}
+
+/// +1 / -1 of a remembered side (shell_keep_side).
+inline Real shell_side_sign(std::int8_t side) { return side < 0 ? Real(-1) : Real(1); }
+
+/// Records whether the pair touched (delta > 0) at this probe, keeping the side.
+inline void shell_mark_side(std::int8_t& side, Real delta) {
+  side = static_cast<std::int8_t>((side < 0 ? -1 : 1) * (delta > 0 ? 2 : 1));
+}
+
+/// Penetration and push direction of a node over a two-sided shell segment (the closest point
+/// inside its outline), on the remembered side `s` (shell_keep_side), reach = the two half
+/// thicknesses. Where the closest point lies inside a triangle, p - q is along its normal and
+/// the gap is the signed distance s sd (delta = reach - s sd; a node carried past the
+/// mid-surface, s sd < 0, is pushed back). At a fold hinge (shell_on_fold) the triangle's plane
+/// no longer stands for the surface, and a node on its side is measured by the distance to the
+/// surface (delta = reach - dist, along p - q), so that the push rises from zero as the node
+/// comes within the reach (docs/contact.md, "Structural contact").
+struct ShellGap {
+  Real delta = 0;
+  Vec3 dir = Vec3::UnitZ();
+};
+inline ShellGap shell_interior_gap(const Probe& pr, Real s, Real reach) {
+  const Real ssd = s * pr.sd;
+  ShellGap g{reach - ssd, s * pr.n};
+  if (ssd >= 0 && shell_on_fold(pr, reach)) {
+    g.delta = reach - pr.dist;
+    g.dir = pr.d / pr.dist;
+  }
+  return g;
+}
 
 /// Builds the reference surface of contact `c` from the initial coordinates. `two_d`: the
 /// particles are plane-strain (IDIM = 2); stiffness then uses in-plane lengths (docs/contact.md).

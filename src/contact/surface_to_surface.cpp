@@ -348,20 +348,18 @@ void SurfaceToSurfaceStage::run(state::StepContext& ctx) {
       bool crossed = false;
       if (sg.shell) {
         // two-sided: surfaces at +-offset, the side a node came from is kept over the segment
-        if ((!interior && pr.sd != 0) || I.side[q] == 0) I.side[q] = side_of(pr.sd);
-        const Real s = I.side[q];
+        shell_keep_side(pr, interior, reach, I.side[q]);
+        const Real s = shell_side_sign(I.side[q]);
         if (interior) {
-          delta = reach - s * pr.sd;
-          dir = s * pr.n;
           crossed = s * pr.sd < 0;
-          // the segment's plane (its diagonals' normal) stands for its surface only where the two
-          // agree: a node within the reach of a strongly warped segment's plane (a fold hinge)
-          // but farther than the reach from its surface (the closest point) does not touch
-          if (pr.dist > reach && std::abs(pr.sd) < reach) delta = 0;
+          const ShellGap sgap = shell_interior_gap(pr, s, reach);
+          delta = sgap.delta;
+          dir = sgap.dir;
         } else {
           delta = reach - pr.dist;
           dir = pr.dist > 1e-14 * (reach + 1e-300) ? Vec3(pr.d / pr.dist) : Vec3(s * pr.n);
         }
+        shell_mark_side(I.side[q], delta);
       } else {
         // one-sided solid face (outward normal): a node below it within half the face's size
         // is pushed out; beside it only from outside. A node whose projection falls on the

@@ -51,6 +51,18 @@ void add_grid(pm::Model& m, Index part, int nx, int ny, Real h, Real x0, Real y0
     }
 }
 
+/// One shell of part 0 folded along its diagonal a-c (a fold hinge in z = 0 along x = y):
+/// corners (0, 0, 0), (h, 0, h), (h, h, 0), (0, h, h).
+void add_fold(pm::Model& m, Real h) {
+  const Index a = add_node(m, Vec3(0, 0, 0)), b = add_node(m, Vec3(h, 0, h)), c = add_node(m, Vec3(h, h, 0)),
+              d = add_node(m, Vec3(0, h, h));
+  m.shells.id.push_back(static_cast<pontoon::Id>(m.shells.id.size() + 1));
+  m.shells.part.push_back(0);
+  m.shells.nodes.push_back({a, b, c, d});
+  m.shells.thickness.push_back({0, 0, 0, 0});
+  m.shells.beta.push_back(0);
+}
+
 /// Two shell parts (elastic, Young's moduli e1 and e2, thickness kThick) and one contact.
 pm::Model base_model(pm::ContactKind kind, Real e1, Real e2) {
   pm::Model m;
@@ -136,6 +148,16 @@ void step(Scene& sc, Real dt) {
   sc.t += dt;
 }
 
+/// One contact step with the second part's four nodes (4..7, a 1 x 1 grid) moved to height z
+/// and every other node back where it started, all at rest: the force on node 4.
+Vec3 force_on_grid_at(Scene& sc, const std::vector<Vec3>& x0, Real z) {
+  sc.s.nodes.x = x0;
+  for (Index i = 4; i < 8; ++i) sc.s.nodes.x[i][2] = z;
+  for (auto& v : sc.s.nodes.v) v.setZero();
+  step(sc, 1e-9);
+  return sc.s.nodes.f[4];
+}
+
 }  // namespace
 
 TEST(SurfaceToSurface, SingleSurfaceExcludesOwnAndNeighbourSegments) {
@@ -192,13 +214,7 @@ TEST(SurfaceToSurface, StiffnessIsTheSmallerOfNodeAndSegment) {
 TEST(SurfaceToSurface, NodeBeyondTheReachOfAFoldedSegmentDoesNotTouch) {
   auto m = base_model(pm::ContactKind::AutomaticSurfaceToSurface, 2e11, 2e11);
   const Real h = 0.05, reach = kThick, dz = 1.5 * reach;
-  const Index a = add_node(m, Vec3(0, 0, 0)), b = add_node(m, Vec3(h, 0, h)), c = add_node(m, Vec3(h, h, 0)),
-              d = add_node(m, Vec3(0, h, h));
-  m.shells.id.push_back(1);
-  m.shells.part.push_back(0);
-  m.shells.nodes.push_back({a, b, c, d});
-  m.shells.thickness.push_back({0, 0, 0, 0});
-  m.shells.beta.push_back(0);
+  add_fold(m, h);
   add_grid(m, 1, 1, 1, 0.001, 0.5 * h - 0.0005, 0.5 * h - 0.0005, -dz);  // a 1 mm shell under the hinge
   auto sc = make_scene(std::move(m), 1e-3);
   const auto& st = *sc->stage;
@@ -211,6 +227,67 @@ TEST(SurfaceToSurface, NodeBeyondTheReachOfAFoldedSegmentDoesNotTouch) {
   step(*sc, 1e-9);
   EXPECT_GT(st.stats().in_contact, 0u);
   for (Index i = 4; i < 8; ++i) EXPECT_LT(sc->s.nodes.f[i][2], 0) << i;
+}
+
+// The same fold: the push rises from zero as a node comes within the reach of the hinge (the
+// gap is the distance to the surface there, not the triangle's signed distance), so that no
+// spring appears compressed at once; it pushes along p - q (straight down, away from the hinge).
+TEST(SurfaceToSurface, PushOverAFoldedSegmentRisesFromZeroAtTheReach) {
+  auto m = base_model(pm::ContactKind::AutomaticSurfaceToSurface, 2e11, 2e11);
+  const Real h = 0.05, reach = kThick;
+  add_fold(m, h);
+  add_grid(m, 1, 1, 1, 0.001, 0.5 * h - 0.0005, 0.5 * h - 0.0005, -1.5 * reach);
+  auto sc = make_scene(std::move(m), 1e-3);
+  const std::vector<Vec3> x0 = sc->s.nodes.x;
+  auto push_at = [&](Real z) { return force_on_grid_at(*sc, x0, z); };
+  const Vec3 half = push_at(-0.5 * reach), edge = push_at(-0.99 * reach);
+  ASSERT_LT(half[2], 0);
+  // the penetration is 0.5 and 0.01 of the reach (the triangle's signed distance would give
+  // 0.71 and 0.43 of it)
+  EXPECT_NEAR(edge[2] / half[2], 0.02, 0.005);
+  EXPECT_LT(std::abs(half[0]) + std::abs(half[1]), 1e-6 * std::abs(half[2]));
+}
+
+// The same fold: a node that touched the valley above the hinge (in contact on the triangles'
+// upper side) and is then found below the hinge, farther than the reach from the surface but
+// more than the reach from the triangles' plane on its other side, has not passed through the
+// shell: its side is taken afresh and it touches nothing (before, it was pushed back up with
+// the reach plus its distance from the plane: the perfectly plastic tube crush gained 235 J of
+// spring energy in one sample).
+TEST(SurfaceToSurface, NodeBelowAFoldBeyondTheReachHasNotCrossedIt) {
+  auto m = base_model(pm::ContactKind::AutomaticSurfaceToSurface, 2e11, 2e11);
+  const Real h = 0.05, reach = kThick;
+  add_fold(m, h);
+  add_grid(m, 1, 1, 1, 0.001, 0.5 * h - 0.0005, 0.5 * h - 0.0005, 0.5 * reach);
+  auto sc = make_scene(std::move(m), 1e-3);
+  const std::vector<Vec3> x0 = sc->s.nodes.x;
+  auto force_at = [&](Real z) { return force_on_grid_at(*sc, x0, z); };
+  EXPECT_GT(force_at(0.5 * reach)[2], 0);  // in the valley, within the reach: pushed up
+  const Vec3 below = force_at(-2 * reach);  // 2 reach from the hinge, 1.15 reach from the plane
+  EXPECT_EQ(below.norm(), 0);
+  EXPECT_EQ(sc->stage->stats().in_contact, 0u);
+}
+
+// A flat shell remembers the side of a node that passed through its contact zone and pushes
+// it back however deep it went; a node found on the other side without having touched (it
+// was farther than the reach at the last probe) has crossed nothing and takes its new side.
+TEST(SurfaceToSurface, OnlyANodeThatTouchedIsPushedBackThroughTheShell) {
+  auto m = base_model(pm::ContactKind::AutomaticSurfaceToSurface, 2e11, 2e11);
+  const Real reach = kThick;
+  add_grid(m, 0, 1, 1, 0.05, 0, 0, 0);
+  add_grid(m, 1, 1, 1, 0.001, 0.02, 0.02, 2 * reach);
+  auto sc = make_scene(std::move(m), 1e-3);
+  const std::vector<Vec3> x0 = sc->s.nodes.x;
+  auto force_at = [&](Real z) { return force_on_grid_at(*sc, x0, z)[2]; };
+  EXPECT_EQ(force_at(2 * reach), 0);      // above, out of reach
+  EXPECT_EQ(force_at(-1.2 * reach), 0);   // below without having touched: not crossed
+  EXPECT_LT(force_at(-0.5 * reach), 0);   // below within the reach: pushed down
+  EXPECT_EQ(force_at(-2 * reach), 0);     // left the zone below
+  EXPECT_EQ(force_at(2 * reach), 0);      // found above, not having touched since
+  const Real above = force_at(0.5 * reach);  // touching from above
+  ASSERT_GT(above, 0);
+  EXPECT_NEAR(force_at(-0.5 * reach) / above, 3.0, 1e-6);  // carried past the mid-surface: pushed back up
+  EXPECT_NEAR(force_at(-1.2 * reach) / above, 4.4, 1e-6);  // and deeper, still touching: still pushed back
 }
 
 TEST(SurfaceToSurface, BitIdenticalForOneAndTwoThreads) {
