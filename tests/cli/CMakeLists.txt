@@ -197,6 +197,10 @@ if(PONTOON_SLOW_TESTS)
   add_test(NAME slow.shell_contact_tube
     COMMAND /usr/bin/python3 ${_cli}/shell_contact_test.py $<TARGET_FILE:pontoon> tube)
   set_tests_properties(slow.shell_contact_tube PROPERTIES LABELS slow TIMEOUT 3600 ENVIRONMENT "${_env}")
+  # the same tube with perfectly plastic curves (108 and 180 MPa): energy kept by the shell contact
+  add_test(NAME slow.shell_contact_tube_plastic
+    COMMAND /usr/bin/python3 ${_cli}/shell_contact_test.py $<TARGET_FILE:pontoon> tube_plastic)
+  set_tests_properties(slow.shell_contact_tube_plastic PROPERTIES LABELS slow TIMEOUT 3600 ENVIRONMENT "${_env}")
 endif()
 # Aircraft-study output: rwforc against the wall impulse and stonewall energy, accelerometers
 # against rigid-body kinematics (aircraft_test.py).

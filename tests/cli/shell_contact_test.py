@@ -423,6 +423,33 @@ def case_tube():
     expect(np.max(np.abs(ratio - 1)) < 0.01, f"energy ratio within 1 %: {ratio.min():.5f} .. {ratio.max():.5f}")
 
 
+def case_tube_plastic():
+    """decks/shells/tube_al_50x1.5.k with a perfectly plastic curve (slow): the folding shells'
+    contact keeps the energy (before the fold-hinge and side rules of docs/contact.md these
+    runs ended at 1.064 and 1.110)."""
+    deck = os.path.join(ROOT, "decks", "shells", "tube_al_50x1.5.k")
+    with open(deck) as f:
+        text = f.read()
+    card = "         1    2700.0    7.0e10       0.3     8.0e7       0.0    1.0e21       0.0"
+    curve = "       0.0       0.0         2         0       0.0"
+    if card not in text or curve not in text:
+        fail("the tube deck's *MAT_024 cards are not where this test expects them")
+    for sigy in (1.08e8, 1.8e8):
+        plastic = text.replace(card, card.replace("     8.0e7", f"{sigy:10.3e}")).replace(
+            curve, "       0.0       0.0         0         0       0.0")
+        out = run(plastic, 1, f"tube_pp_{sigy:.0e}")
+        t, disp, fz, self_f, ratio = crush_curve(out)
+        with h5(out) as f:
+            g = f["glstat"]
+            bal = (g["kinetic_energy"][:] + g["internal_energy"][:] + g["hourglass_energy"][:] +
+                   g["sliding_interface_energy"][:] - g["external_work"][:])
+        jump = np.max(np.abs(np.diff(bal)))
+        print(f"SIGY {sigy / 1e6:.0f} MPa: mean force {mean_force(disp, fz, 0.005):.0f} N, energy ratio "
+              f"{ratio.min():.5f} .. {ratio.max():.5f}, largest change of the balance between samples {jump:.3g} J")
+        expect(np.max(np.abs(ratio - 1)) < 0.01, f"SIGY {sigy / 1e6:.0f} MPa: energy ratio within 1 %: {ratio.min():.5f} .. {ratio.max():.5f}")
+        expect(jump < 1.0, f"SIGY {sigy / 1e6:.0f} MPa: no energy jump between history samples ({jump:.3g} J < 1 J)")
+
+
 CASES = {k[5:]: v for k, v in globals().items() if k.startswith("case_")}
 
 if __name__ == "__main__":
